@@ -19,6 +19,7 @@ add_subdirectory(emulator)
 add_subdirectory(devices)
 add_subdirectory(animsys)
 add_subdirectory(tapes)
+add_subdirectory(frontend)
 
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -1,4 +1,4 @@
-# The machine: core, storage, channels, CPU cost model, supervisor, installation, front end.
+# The machine: core, storage, channels, CPU cost model, supervisor, installation.
 add_subdirectory(core)
 add_subdirectory(storage)
 add_subdirectory(hfp)
@@ -12,4 +12,3 @@ add_subdirectory(dasd)
 add_subdirectory(datasets)
 add_subdirectory(machine)
 add_subdirectory(jobs)
-add_subdirectory(frontend)

@@ -9,4 +9,4 @@ bash scripts/install-deps.sh
 
 cmake --preset ci >/dev/null
 cmake --build --preset ci --target m44
-exec ./build/ci/emulator/frontend/m44 run "$@"
+exec ./build/ci/frontend/m44 run "$@"

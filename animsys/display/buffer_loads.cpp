@@ -64,11 +64,11 @@ BufferLoads::BufferLoads(emu::DatasetServices& services, int drive) : m_services
         m_handle = services.open(dsname);
     } catch (const emu::InputError&) {
         services.allocate(drive, dsname,
-                          dasd::DatasetAttributes{.dsorg = dasd::dsorg_ps,
-                                                  .recfm = dasd::recfm_f,
+                          emu::dasd::DatasetAttributes{.dsorg = emu::dasd::dsorg_ps,
+                                                  .recfm = emu::dasd::recfm_f,
                                                   .lrecl = block_bytes,
                                                   .blksize = block_bytes},
-                          dasd::SpaceRequest{.unit = dasd::SpaceUnit::tracks,
+                          emu::dasd::SpaceRequest{.unit = emu::dasd::SpaceUnit::tracks,
                                              .primary = 10,
                                              .secondary = 10,
                                              .directory_blocks = 0});
@@ -83,9 +83,9 @@ BufferLoads::~BufferLoads() {
 void BufferLoads::record(const emu::CoreStorage& core, std::uint32_t address, std::uint32_t bytes,
                          const std::string& label) {
     const auto list = core.view(address, bytes);
-    std::vector<dasd::Bytes> blocks;
+    std::vector<emu::dasd::Bytes> blocks;
     for (std::uint32_t at = 0; at < bytes; at += block_bytes) {
-        dasd::Bytes block(block_bytes, 0);
+        emu::dasd::Bytes block(block_bytes, 0);
         const std::uint32_t n = std::min(block_bytes, bytes - at);
         std::copy_n(list.begin() + at, n, block.begin());
         blocks.push_back(std::move(block));

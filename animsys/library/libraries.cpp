@@ -16,14 +16,14 @@ constexpr std::size_t slot(IndexId index) {
     return static_cast<std::size_t>(index) - 1;
 }
 
-const dasd::DatasetAttributes item_attributes{
-    .dsorg = dasd::dsorg_ps, .recfm = dasd::recfm_f, .lrecl = block_bytes, .blksize = block_bytes};
-const dasd::DatasetAttributes index_attributes{.dsorg = dasd::dsorg_ps,
-                                               .recfm = dasd::recfm_f | dasd::recfm_blocked,
+const emu::dasd::DatasetAttributes item_attributes{
+    .dsorg = emu::dasd::dsorg_ps, .recfm = emu::dasd::recfm_f, .lrecl = block_bytes, .blksize = block_bytes};
+const emu::dasd::DatasetAttributes index_attributes{.dsorg = emu::dasd::dsorg_ps,
+                                               .recfm = emu::dasd::recfm_f | emu::dasd::recfm_blocked,
                                                .lrecl = index_row_bytes,
                                                .blksize = block_bytes};
-const dasd::DatasetAttributes seq_attributes{.dsorg = dasd::dsorg_ps,
-                                             .recfm = dasd::recfm_f | dasd::recfm_blocked,
+const emu::dasd::DatasetAttributes seq_attributes{.dsorg = emu::dasd::dsorg_ps,
+                                             .recfm = emu::dasd::recfm_f | emu::dasd::recfm_blocked,
                                              .lrecl = seq_row_bytes,
                                              .blksize = block_bytes};
 
@@ -102,10 +102,10 @@ void Libraries::format(const LibrarySpace& space) {
                                   " exists already: the libraries are formatted");
         }
     }
-    const dasd::SpaceRequest index_space{.unit = dasd::SpaceUnit::tracks,
+    const emu::dasd::SpaceRequest index_space{.unit = emu::dasd::SpaceUnit::tracks,
                                          .primary = space.index_tracks,
                                          .secondary = space.index_secondary};
-    const dasd::SpaceRequest library_space{.unit = dasd::SpaceUnit::tracks,
+    const emu::dasd::SpaceRequest library_space{.unit = emu::dasd::SpaceUnit::tracks,
                                            .primary = space.library_tracks,
                                            .secondary = space.library_secondary};
     for (const IndexId index : all_indexes) {

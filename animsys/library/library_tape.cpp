@@ -144,8 +144,8 @@ void Libraries::write_tape_file(int drive, const std::string& volser, std::uint1
             throw emu::InputError(where + ": writing a tape mark: " + r.describe());
         }
     };
-    const dasd::DasdDate today = dasd::date_after(
-        dasd::installation_epoch, m_installation.supervisor().now() / (86'400 * emu::ns_per_s));
+    const emu::dasd::DasdDate today = emu::dasd::date_after(
+        emu::dasd::installation_epoch, m_installation.supervisor().now() / (86'400 * emu::ns_per_s));
     dev::DataSetLabel1 label1{.id = "HDR1",
                               .dataset_id = dev::dataset_id_of(dsname),
                               .volser = volser,

@@ -33,9 +33,9 @@ void WorkDataset::save(std::span<const std::uint8_t> block) {
     std::copy(block.begin(), block.end(), stream.begin() + 4);
     Opened work(m_services, m_dsname);
     const std::uint32_t have = m_services.blocks(work.handle);
-    std::vector<dasd::Bytes> appended;
+    std::vector<emu::dasd::Bytes> appended;
     for (std::uint32_t at = 0, n = 0; at < stream.size(); at += work_block_bytes, ++n) {
-        dasd::Bytes data(work_block_bytes, 0);
+        emu::dasd::Bytes data(work_block_bytes, 0);
         const auto take = std::min<std::size_t>(work_block_bytes, stream.size() - at);
         std::copy_n(stream.begin() + at, take, data.begin());
         if (n < have) {
@@ -52,7 +52,7 @@ void WorkDataset::save(std::span<const std::uint8_t> block) {
 
 std::vector<std::uint8_t> WorkDataset::restore() {
     Opened work(m_services, m_dsname);
-    const dasd::Bytes first = m_services.read_block(work.handle, 0);
+    const emu::dasd::Bytes first = m_services.read_block(work.handle, 0);
     ++m_read;
     if (first.size() < 4) {
         throw emu::InputError(m_dsname + ": block 0 is " + std::to_string(first.size()) +
@@ -68,7 +68,7 @@ std::vector<std::uint8_t> WorkDataset::restore() {
     }
     std::vector<std::uint8_t> stream(first.begin(), first.end());
     for (std::uint32_t n = 1; n < blocks; ++n) {
-        const dasd::Bytes data = m_services.read_block(work.handle, n);
+        const emu::dasd::Bytes data = m_services.read_block(work.handle, n);
         ++m_read;
         stream.insert(stream.end(), data.begin(), data.end());
     }

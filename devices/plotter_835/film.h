@@ -1,7 +1,7 @@
 // The film in the CalComp 835's camera: the exposed frames, each a list of strokes on the
 // device's raster with the frame's metadata, and the lens masks that decide which part of the
 // square raster a frame holds. Devices emit strokes, never pixels (shared/spec/ARCHITECTURE.md,
-// "Pictures leave devices as strokes"); emulator/frontend/film turns them into images. The lens
+// "Pictures leave devices as strokes"); frontend/film turns them into images. The lens
 // apertures follow the SMPTE camera apertures of the period (16 mm 0.404 x 0.295 in; 35 mm
 // Academy 0.864 x 0.630 in) and a 4:3 television mask with rounded corners; all reconstructed
 // as the 835's, see docs/plotter-835.md ("Lens masks").

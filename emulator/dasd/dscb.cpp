@@ -7,7 +7,7 @@
 
 #include <algorithm>
 
-namespace dasd {
+namespace emu::dasd {
 
 namespace {
 
@@ -527,4 +527,4 @@ std::optional<std::string> volser_problem(std::string_view volser) {
     return std::nullopt;
 }
 
-} // namespace dasd
+} // namespace emu::dasd

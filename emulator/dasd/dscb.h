@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-namespace dasd {
+namespace emu::dasd {
 
 using Bytes = std::vector<std::uint8_t>;
 
@@ -237,4 +237,4 @@ std::uint32_t get_u24(std::span<const std::uint8_t> at);
 
 std::string cchhr_text(const Cchhr& at); // "cyl 0 head 1 rec 3"
 
-} // namespace dasd
+} // namespace emu::dasd

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <string>
 
-namespace dasd {
+namespace emu::dasd {
 
 namespace {
 
@@ -94,4 +94,4 @@ void ImageVolumeStore::write(const dev::CkdTrack& track) {
     }
 }
 
-} // namespace dasd
+} // namespace emu::dasd

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <functional>
 
-namespace dasd {
+namespace emu::dasd {
 
 class ImageVolumeStore final : public VolumeStore {
 public:
@@ -41,4 +41,4 @@ private:
     std::function<void(std::uint64_t)> m_after_write;
 };
 
-} // namespace dasd
+} // namespace emu::dasd

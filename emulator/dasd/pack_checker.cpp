@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <map>
 
-namespace dasd {
+namespace emu::dasd {
 
 namespace {
 
@@ -777,4 +777,4 @@ CheckReport check_pack(const dev::CkdImage& image) {
     }
 }
 
-} // namespace dasd
+} // namespace emu::dasd

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace dasd {
+namespace emu::dasd {
 
 struct Finding {
     enum class Severity : std::uint8_t {
@@ -39,4 +39,4 @@ struct CheckReport {
 // Never throws for anything on the pack; every problem is a finding.
 CheckReport check_pack(const dev::CkdImage& image);
 
-} // namespace dasd
+} // namespace emu::dasd

@@ -6,7 +6,7 @@
 
 #include <algorithm>
 
-namespace dasd {
+namespace emu::dasd {
 
 namespace {
 
@@ -620,4 +620,4 @@ void Volume::set_end_of_data(const Cchhr& at, std::string_view dsname, Ttr last_
     m_store.sync();
 }
 
-} // namespace dasd
+} // namespace emu::dasd

@@ -18,7 +18,7 @@
 #include <string_view>
 #include <vector>
 
-namespace dasd {
+namespace emu::dasd {
 
 enum class SpaceUnit : std::uint8_t { tracks, cylinders };
 
@@ -157,4 +157,4 @@ private:
     DasdDate m_today;
 };
 
-} // namespace dasd
+} // namespace emu::dasd

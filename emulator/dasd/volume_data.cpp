@@ -8,7 +8,7 @@
 
 #include <algorithm>
 
-namespace dasd {
+namespace emu::dasd {
 
 struct Volume::Placed {
     std::uint32_t relative = 0;   // relative track
@@ -564,4 +564,4 @@ void Volume::put_member(std::string_view dsname, std::string_view member,
     m_store.sync();
 }
 
-} // namespace dasd
+} // namespace emu::dasd

@@ -13,7 +13,7 @@
 #include <span>
 #include <vector>
 
-namespace dasd {
+namespace emu::dasd {
 
 // An absolute track: cylinder * 20 + head.
 using TrackNumber = std::uint32_t;
@@ -71,4 +71,4 @@ public:
     virtual void sync() = 0;
 };
 
-} // namespace dasd
+} // namespace emu::dasd

@@ -235,15 +235,15 @@ dev::CkdTrack ChannelVolumeStore::read_track(std::uint16_t cylinder, std::uint16
     return track;
 }
 
-std::optional<dasd::FoundRecord> ChannelVolumeStore::search_key(dasd::TrackNumber first,
-                                                                dasd::TrackNumber last,
+std::optional<emu::dasd::FoundRecord> ChannelVolumeStore::search_key(emu::dasd::TrackNumber first,
+                                                                emu::dasd::TrackNumber last,
                                                                 std::span<const std::uint8_t> key) {
     if (key.empty() || key.size() > 255) {
         throw InputError("2314 at " + m_address.text() + ": a search key has 1 to 255 bytes");
     }
     CoreStorage& core = m_supervisor.storage();
     core.store_bytes(m_arguments + key_argument, key);
-    dasd::TrackNumber track = first;
+    emu::dasd::TrackNumber track = first;
     while (track <= last) {
         const auto cylinder = static_cast<std::uint16_t>(track / 20);
         const auto head = static_cast<std::uint16_t>(track % 20);
@@ -297,7 +297,7 @@ std::optional<dasd::FoundRecord> ChannelVolumeStore::search_key(dasd::TrackNumbe
         const auto c = decode_count(core.view(m_buffer, 8));
         const auto k = core.view(m_buffer + 8, c.key_length);
         const auto d = core.view(m_buffer + 8 + c.key_length, c.data_length);
-        return dasd::FoundRecord{
+        return emu::dasd::FoundRecord{
             .count = c, .key = {k.begin(), k.end()}, .data = {d.begin(), d.end()}};
     }
     return std::nullopt;

@@ -14,7 +14,7 @@
 
 namespace emu {
 
-class ChannelVolumeStore : public dasd::VolumeStore {
+class ChannelVolumeStore : public emu::dasd::VolumeStore {
 public:
     // The drive at address, with its pack mounted. Allocates its CCW area and its track buffer
     // in the supervisor's resident region (once: the store lives as long as the mount).
@@ -22,7 +22,7 @@ public:
 
     std::uint16_t cylinders() const override;
     dev::CkdTrack read_track(std::uint16_t cylinder, std::uint16_t head) override;
-    std::optional<dasd::FoundRecord> search_key(dasd::TrackNumber first, dasd::TrackNumber last,
+    std::optional<emu::dasd::FoundRecord> search_key(emu::dasd::TrackNumber first, emu::dasd::TrackNumber last,
                                                 std::span<const std::uint8_t> key) override;
     void write_key_data(std::uint16_t cylinder, std::uint16_t head, std::uint8_t record,
                         std::span<const std::uint8_t> key,

@@ -13,13 +13,13 @@ constexpr std::uint32_t heads = 20;
 
 } // namespace
 
-dasd::DasdDate DatasetServices::today() const {
+emu::dasd::DasdDate DatasetServices::today() const {
     // The machine's calendar: emulated days since the installation's epoch.
-    return dasd::date_after(dasd::installation_epoch,
+    return emu::dasd::date_after(emu::dasd::installation_epoch,
                             m_installation.supervisor().now() / (86'400 * ns_per_s));
 }
 
-dasd::Volume& DatasetServices::dated(Mounted& mounted) {
+emu::dasd::Volume& DatasetServices::dated(Mounted& mounted) {
     mounted.volume->set_today(today());
     return *mounted.volume;
 }
@@ -35,7 +35,7 @@ void DatasetServices::mount(int drive) {
     mounted->store = std::make_unique<ChannelVolumeStore>(m_installation.supervisor(),
                                                           m_installation.disk_address(drive),
                                                           m_installation.disk(drive));
-    mounted->volume = std::make_unique<dasd::Volume>(*mounted->store);
+    mounted->volume = std::make_unique<emu::dasd::Volume>(*mounted->store);
     m_mounted.push_back(std::move(mounted));
 }
 
@@ -56,7 +56,7 @@ DatasetServices::Mounted& DatasetServices::volume_of(int drive) {
     throw ConfigError("2314 drive " + std::to_string(drive) + ": no volume is mounted there");
 }
 
-std::pair<DatasetServices::Mounted*, dasd::DatasetInfo>
+std::pair<DatasetServices::Mounted*, emu::dasd::DatasetInfo>
 DatasetServices::find(const std::string& dsname) {
     for (const auto& m : m_mounted) {
         if (auto info = m->volume->find(dsname)) {
@@ -66,24 +66,24 @@ DatasetServices::find(const std::string& dsname) {
     throw InputError("dataset " + dsname + ": not on any mounted volume");
 }
 
-dasd::DatasetInfo DatasetServices::allocate(int drive, const std::string& dsname,
-                                            const dasd::DatasetAttributes& attributes,
-                                            const dasd::SpaceRequest& space) {
+emu::dasd::DatasetInfo DatasetServices::allocate(int drive, const std::string& dsname,
+                                            const emu::dasd::DatasetAttributes& attributes,
+                                            const emu::dasd::SpaceRequest& space) {
     return dated(volume_of(drive)).allocate(dsname, attributes, space);
 }
 
-dasd::DatasetInfo DatasetServices::put(int drive, const std::string& dsname,
-                                       const dasd::DatasetAttributes& attributes,
-                                       const dasd::SpaceRequest& space,
-                                       const std::vector<dasd::Bytes>& blocks) {
+emu::dasd::DatasetInfo DatasetServices::put(int drive, const std::string& dsname,
+                                       const emu::dasd::DatasetAttributes& attributes,
+                                       const emu::dasd::SpaceRequest& space,
+                                       const std::vector<emu::dasd::Bytes>& blocks) {
     return dated(volume_of(drive)).put_sequential(dsname, attributes, space, blocks);
 }
 
-std::vector<dasd::Bytes> DatasetServices::read_all(const std::string& dsname) {
+std::vector<emu::dasd::Bytes> DatasetServices::read_all(const std::string& dsname) {
     return find(dsname).first->volume->read_sequential(dsname);
 }
 
-dasd::DatasetInfo DatasetServices::extend(const std::string& dsname, std::uint32_t tracks) {
+emu::dasd::DatasetInfo DatasetServices::extend(const std::string& dsname, std::uint32_t tracks) {
     return dated(*find(dsname).first).extend(dsname, tracks);
 }
 
@@ -98,7 +98,7 @@ void DatasetServices::remove(const std::string& dsname) {
 DatasetHandle DatasetServices::open(const std::string& dsname) {
     auto [on, info] = find(dsname);
     const auto fixed = static_cast<std::uint8_t>(info.f1.recfm & 0xC0);
-    if (info.f1.dsorg != dasd::dsorg_ps || fixed != dasd::recfm_f || info.f1.blksize == 0) {
+    if (info.f1.dsorg != emu::dasd::dsorg_ps || fixed != emu::dasd::recfm_f || info.f1.blksize == 0) {
         throw InputError("dataset " + dsname +
                          ": block access is built for fixed-block (RECFM F or FB) sequential "
                          "datasets; read this one whole");
@@ -116,7 +116,7 @@ DatasetHandle DatasetServices::open(const std::string& dsname) {
     // Blocks fill each track by the capacity rule, R1 onwards (emulator/dasd/volume_data.cpp).
     open.per_track = dev::Capacity2314::records_per_track(0, info.f1.blksize);
     // DS1LSTAR: the TTR of the last block (000000 when the dataset is empty).
-    const dasd::Ttr last = info.f1.last_used;
+    const emu::dasd::Ttr last = info.f1.last_used;
     open.blocks = last.record == 0 ? 0u : last.track * open.per_track + last.record;
     m_open.push_back(std::move(open));
     return DatasetHandle{m_open.back().id};
@@ -126,11 +126,11 @@ void DatasetServices::close(DatasetHandle handle) {
     std::erase_if(m_open, [&](const Open& o) { return o.id == handle.value; });
 }
 
-void DatasetServices::take_extents(Open& open, const dasd::DatasetInfo& info) {
+void DatasetServices::take_extents(Open& open, const emu::dasd::DatasetInfo& info) {
     open.info = info;
     open.tracks.clear();
-    for (const dasd::Extent& extent : info.extents) {
-        for (dasd::TrackNumber t = extent.first_track(); t <= extent.last_track(); ++t) {
+    for (const emu::dasd::Extent& extent : info.extents) {
+        for (emu::dasd::TrackNumber t = extent.first_track(); t <= extent.last_track(); ++t) {
             open.tracks.push_back(t);
         }
     }
@@ -164,26 +164,26 @@ DatasetServices::where(const Open& open, std::uint32_t block) const {
         throw InputError("dataset " + open.dsname + ": block " + std::to_string(block) +
                          " is past its " + std::to_string(open.blocks) + " blocks");
     }
-    const dasd::TrackNumber track = open.tracks.at(block / open.per_track);
+    const emu::dasd::TrackNumber track = open.tracks.at(block / open.per_track);
     return {static_cast<std::uint16_t>(track / heads), static_cast<std::uint16_t>(track % heads),
             static_cast<std::uint8_t>(block % open.per_track + 1)};
 }
 
-dasd::Bytes DatasetServices::read_block(DatasetHandle handle, std::uint32_t block) {
+emu::dasd::Bytes DatasetServices::read_block(DatasetHandle handle, std::uint32_t block) {
     const Open& open = opened(handle);
     const auto [cylinder, head, record] = where(open, block);
     return open.on->store->read_data(cylinder, head, record, open.blksize);
 }
 
 void DatasetServices::write_block(DatasetHandle handle, std::uint32_t block,
-                                  const dasd::Bytes& data) {
+                                  const emu::dasd::Bytes& data) {
     const Open& open = opened(handle);
     const auto [cylinder, head, record] = where(open, block);
     open.on->store->write_key_data(cylinder, head, record, {}, data);
 }
 
-dev::CkdRecord DatasetServices::record_at(dasd::TrackNumber track, std::uint8_t record,
-                                          const dasd::Bytes& data) const {
+dev::CkdRecord DatasetServices::record_at(emu::dasd::TrackNumber track, std::uint8_t record,
+                                          const emu::dasd::Bytes& data) const {
     dev::CkdRecord out;
     out.count = dev::CkdCount{static_cast<std::uint16_t>(track / heads),
                               static_cast<std::uint16_t>(track % heads), record, 0,
@@ -193,16 +193,16 @@ dev::CkdRecord DatasetServices::record_at(dasd::TrackNumber track, std::uint8_t 
 }
 
 std::uint32_t DatasetServices::append_blocks(DatasetHandle handle,
-                                             const std::vector<dasd::Bytes>& blocks) {
+                                             const std::vector<emu::dasd::Bytes>& blocks) {
     Open& open = opened(handle);
     const std::uint32_t first = open.blocks;
     if (blocks.empty()) {
         return first;
     }
     // Check everything before anything is written.
-    const std::uint8_t format = open.info.f1.recfm & dasd::recfm_format_mask;
+    const std::uint8_t format = open.info.f1.recfm & emu::dasd::recfm_format_mask;
     for (std::size_t i = 0; i < blocks.size(); ++i) {
-        if (blocks[i].size() != open.blksize || format != dasd::recfm_f) {
+        if (blocks[i].size() != open.blksize || format != emu::dasd::recfm_f) {
             throw InputError("dataset " + open.dsname + ": appended block " +
                              std::to_string(first + i) + " has " +
                              std::to_string(blocks[i].size()) + " bytes; block access appends " +
@@ -226,17 +226,17 @@ std::uint32_t DatasetServices::append_blocks(DatasetHandle handle,
     const std::uint32_t eof_track = eof_shares ? last_track : last_track + 1;
     // Secondary extents first (each a complete VTOC change of its own).
     while (open.tracks.size() <= eof_track) {
-        const dasd::DatasetInfo extended = dated(*open.on).extend(open.dsname);
+        const emu::dasd::DatasetInfo extended = dated(*open.on).extend(open.dsname);
         for (Open& other : m_open) {
             if (other.dsname == open.dsname) {
                 take_extents(other, extended);
             }
         }
     }
-    dasd::VolumeStore& store = *open.on->store;
+    emu::dasd::VolumeStore& store = *open.on->store;
     auto write_track = [&](std::uint32_t relative, std::uint8_t from_record,
                            std::vector<dev::CkdRecord> records) {
-        const dasd::TrackNumber track = open.tracks.at(relative);
+        const emu::dasd::TrackNumber track = open.tracks.at(relative);
         store.write_records(static_cast<std::uint16_t>(track / heads),
                             static_cast<std::uint16_t>(track % heads), from_record, records);
     };
@@ -275,7 +275,7 @@ std::uint32_t DatasetServices::append_blocks(DatasetHandle handle,
     }
     const auto balance = static_cast<std::uint16_t>(
         used >= dev::Capacity2314::track_bytes ? 0 : dev::Capacity2314::track_bytes - used);
-    const dasd::Ttr lstar{static_cast<std::uint16_t>(last_track),
+    const emu::dasd::Ttr lstar{static_cast<std::uint16_t>(last_track),
                           static_cast<std::uint8_t>(on_last_track)};
     open.on->volume->set_end_of_data(open.info.dscb, open.dsname, lstar, balance);
     for (Open& other : m_open) {

@@ -4,7 +4,7 @@
 // volume code is OS/360's layout (emulator/dasd). Block access is by relative block number,
 // as BDAM-style access to a fixed-block sequential dataset would compute it (IBM OS/360 Data
 // Management Services, GC26-3746: the TTR of a block of a fixed-length dataset). Datasets are
-// dated by the machine's calendar (emulated days since dasd::installation_epoch), never by the
+// dated by the machine's calendar (emulated days since emu::dasd::installation_epoch), never by the
 // host's clock.
 #pragma once
 
@@ -33,16 +33,16 @@ public:
     void mount(int drive);
     std::vector<std::string> volumes() const;
 
-    // A new dataset on the volume of drive n; see dasd::Volume::allocate.
-    dasd::DatasetInfo allocate(int drive, const std::string& dsname,
-                               const dasd::DatasetAttributes& attributes,
-                               const dasd::SpaceRequest& space);
-    // A whole sequential dataset at once (all or nothing); see dasd::Volume::put_sequential.
-    dasd::DatasetInfo put(int drive, const std::string& dsname,
-                          const dasd::DatasetAttributes& attributes,
-                          const dasd::SpaceRequest& space, const std::vector<dasd::Bytes>& blocks);
-    std::vector<dasd::Bytes> read_all(const std::string& dsname);
-    dasd::DatasetInfo extend(const std::string& dsname, std::uint32_t tracks = 0);
+    // A new dataset on the volume of drive n; see emu::dasd::Volume::allocate.
+    emu::dasd::DatasetInfo allocate(int drive, const std::string& dsname,
+                               const emu::dasd::DatasetAttributes& attributes,
+                               const emu::dasd::SpaceRequest& space);
+    // A whole sequential dataset at once (all or nothing); see emu::dasd::Volume::put_sequential.
+    emu::dasd::DatasetInfo put(int drive, const std::string& dsname,
+                          const emu::dasd::DatasetAttributes& attributes,
+                          const emu::dasd::SpaceRequest& space, const std::vector<emu::dasd::Bytes>& blocks);
+    std::vector<emu::dasd::Bytes> read_all(const std::string& dsname);
+    emu::dasd::DatasetInfo extend(const std::string& dsname, std::uint32_t tracks = 0);
     // Refused (InputError) while the dataset is open.
     void remove(const std::string& dsname);
 
@@ -53,8 +53,8 @@ public:
     std::uint32_t blocks(DatasetHandle handle) const;
     // Reads or rewrites block n (0 first) in place: one channel program each (Seek, Search ID
     // Equal, TIC, Read Data / Write Data). A block past the end is an InputError naming it.
-    dasd::Bytes read_block(DatasetHandle handle, std::uint32_t block);
-    void write_block(DatasetHandle handle, std::uint32_t block, const dasd::Bytes& data);
+    emu::dasd::Bytes read_block(DatasetHandle handle, std::uint32_t block);
+    void write_block(DatasetHandle handle, std::uint32_t block, const emu::dasd::Bytes& data);
     // Blocks first.. read straight into core at `address` onwards, `bytes` in all (the last
     // block may be read in part): one channel program a track (ChannelVolumeStore::read_into).
     // Returns the result of the last program.
@@ -68,8 +68,8 @@ public:
     // volume has no room). DS1LSTAR and DS1TRBAL are rewritten in the Format-1 DSCB before the
     // call returns, after the blocks: a kill between leaves DS1LSTAR lagging behind blocks
     // that are written (a checker note), never a DSCB naming a block not yet written.
-    std::uint32_t append_blocks(DatasetHandle handle, const std::vector<dasd::Bytes>& blocks);
-    std::uint32_t append_block(DatasetHandle handle, const dasd::Bytes& data) {
+    std::uint32_t append_blocks(DatasetHandle handle, const std::vector<emu::dasd::Bytes>& blocks);
+    std::uint32_t append_block(DatasetHandle handle, const emu::dasd::Bytes& data) {
         return append_blocks(handle, {data});
     }
     // The dataset's tracks (all extents) as the open handle knows them.
@@ -81,28 +81,28 @@ private:
     struct Mounted {
         int drive = 0;
         std::unique_ptr<ChannelVolumeStore> store;
-        std::unique_ptr<dasd::Volume> volume;
+        std::unique_ptr<emu::dasd::Volume> volume;
     };
     struct Open {
         std::uint32_t id = 0;
         std::string dsname;
         Mounted* on = nullptr;
-        std::vector<dasd::TrackNumber> tracks;
+        std::vector<emu::dasd::TrackNumber> tracks;
         std::uint32_t per_track = 0;
         std::uint32_t blocks = 0;
         std::uint16_t blksize = 0;
-        dasd::DatasetInfo info; // where the F1 is, its extents
+        emu::dasd::DatasetInfo info; // where the F1 is, its extents
     };
 
     Mounted& volume_of(int drive);
-    dasd::DasdDate today() const;
-    dasd::Volume& dated(Mounted& mounted);
-    std::pair<Mounted*, dasd::DatasetInfo> find(const std::string& dsname);
+    emu::dasd::DasdDate today() const;
+    emu::dasd::Volume& dated(Mounted& mounted);
+    std::pair<Mounted*, emu::dasd::DatasetInfo> find(const std::string& dsname);
     const Open& opened(DatasetHandle handle) const;
     Open& opened(DatasetHandle handle);
-    void take_extents(Open& open, const dasd::DatasetInfo& info);
-    dev::CkdRecord record_at(dasd::TrackNumber track, std::uint8_t record,
-                             const dasd::Bytes& data) const;
+    void take_extents(Open& open, const emu::dasd::DatasetInfo& info);
+    dev::CkdRecord record_at(emu::dasd::TrackNumber track, std::uint8_t record,
+                             const emu::dasd::Bytes& data) const;
     std::tuple<std::uint16_t, std::uint16_t, std::uint8_t> where(const Open& open,
                                                                  std::uint32_t block) const;
 

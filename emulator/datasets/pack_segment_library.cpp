@@ -18,14 +18,14 @@ std::uint32_t blocks_for(std::size_t bytes) {
     return static_cast<std::uint32_t>((bytes + block_bytes - 1) / block_bytes);
 }
 
-void put_f(dasd::Bytes& b, std::size_t at, std::uint32_t v) {
+void put_f(emu::dasd::Bytes& b, std::size_t at, std::uint32_t v) {
     b[at] = static_cast<std::uint8_t>(v >> 24);
     b[at + 1] = static_cast<std::uint8_t>(v >> 16);
     b[at + 2] = static_cast<std::uint8_t>(v >> 8);
     b[at + 3] = static_cast<std::uint8_t>(v);
 }
 
-std::uint32_t get_f(const dasd::Bytes& b, std::size_t at) {
+std::uint32_t get_f(const emu::dasd::Bytes& b, std::size_t at) {
     return std::uint32_t{b[at]} << 24 | std::uint32_t{b[at + 1]} << 16 |
            std::uint32_t{b[at + 2]} << 8 | b[at + 3];
 }
@@ -39,14 +39,14 @@ void PackSegmentLibrary::install(DatasetServices& services, int drive,
         throw ConfigError(dsname + ": " + std::to_string(images.size()) +
                           " segments; the directory block holds " + std::to_string(max_entries));
     }
-    std::vector<dasd::Bytes> blocks(1, dasd::Bytes(block_bytes, 0));
+    std::vector<emu::dasd::Bytes> blocks(1, emu::dasd::Bytes(block_bytes, 0));
     for (std::size_t i = 0; i < images.size(); ++i) {
         const SegmentImage& image = images[i];
         if (image.name.empty() || image.name.size() > 8) {
             throw ConfigError(dsname + ": segment name '" + image.name +
                               "' is not 1 to 8 characters");
         }
-        dasd::Bytes& directory = blocks[0];
+        emu::dasd::Bytes& directory = blocks[0];
         const std::string padded = (image.name + "        ").substr(0, 8);
         for (std::size_t c = 0; c < 8; ++c) {
             directory[i * entry_bytes + c] = ascii_to_ebcdic(padded[c]);
@@ -54,24 +54,24 @@ void PackSegmentLibrary::install(DatasetServices& services, int drive,
         put_f(directory, i * entry_bytes + 8, static_cast<std::uint32_t>(blocks.size()));
         put_f(directory, i * entry_bytes + 12, static_cast<std::uint32_t>(image.bytes.size()));
         for (std::size_t at = 0; at < image.bytes.size(); at += block_bytes) {
-            dasd::Bytes block(block_bytes, 0);
+            emu::dasd::Bytes block(block_bytes, 0);
             const std::size_t n = std::min<std::size_t>(block_bytes, image.bytes.size() - at);
             std::copy_n(image.bytes.begin() + static_cast<std::ptrdiff_t>(at), n, block.begin());
             blocks.push_back(std::move(block));
         }
     }
     services.put(drive, dsname,
-                 dasd::DatasetAttributes{.dsorg = dasd::dsorg_ps,
-                                         .recfm = dasd::recfm_f,
+                 emu::dasd::DatasetAttributes{.dsorg = emu::dasd::dsorg_ps,
+                                         .recfm = emu::dasd::recfm_f,
                                          .lrecl = block_bytes,
                                          .blksize = block_bytes},
-                 dasd::SpaceRequest{}, blocks);
+                 emu::dasd::SpaceRequest{}, blocks);
 }
 
 PackSegmentLibrary::PackSegmentLibrary(DatasetServices& services, const std::string& dsname)
     : m_services(services), m_dsname(dsname), m_handle(services.open(dsname)) {
     const std::uint32_t blocks = services.blocks(m_handle);
-    dasd::Bytes directory;
+    emu::dasd::Bytes directory;
     try {
         directory = services.read_block(m_handle, 0);
     } catch (...) {

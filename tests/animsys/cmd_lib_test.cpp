@@ -1,4 +1,4 @@
-// `m44 lib` as the librarian runs it (emulator/frontend/cmd_lib.h): a pack made by `m44 pack
+// `m44 lib` as the librarian runs it (frontend/cmd_lib.h): a pack made by `m44 pack
 // init` and formatted by `m44 lib format` (the datasets of fig 3.1, R-F3), items filed through
 // the Libraries API (docs/layouts.md sections 2-12), then `ls` checked against the library
 // screens FMT3, FMT7, FMT11, FMT15, FMT20 (shared/spec/FORMATS.md) and `dump` against the byte
@@ -14,9 +14,9 @@
 #include "animsys/core/spic_array.h"
 #include "animsys/core/upic_array.h"
 #include "animsys/library/libraries.h"
-#include "emulator/frontend/cmd_lib.h"
-#include "emulator/frontend/cmd_pack.h"
-#include "emulator/frontend/cmd_tape.h"
+#include "frontend/cmd_lib.h"
+#include "frontend/cmd_pack.h"
+#include "frontend/cmd_tape.h"
 #include "tests/support/host_tools.h"
 #include "tests/support/test_installation.h"
 

@@ -1,7 +1,7 @@
-// The core map as a picture's bands (emulator/frontend/lib/core_map_view.h): every block of the
+// The core map as a picture's bands (frontend/lib/core_map_view.h): every block of the
 // array area a band, and above 48 blocks the runs of one group (the UPICs of one frame) one band,
 // so that a core of hundreds of arrays stays readable (R-O3).
-#include "emulator/frontend/lib/core_map_view.h"
+#include "frontend/lib/core_map_view.h"
 
 #include <gtest/gtest.h>
 

@@ -402,10 +402,10 @@ TEST_F(LibraryTest, TheLibrariesOpenAgainAndGrowByTheirSecondaryExtents) {
     again.close();
     unmount_pack();
     dev::CkdImage image = dev::CkdImage::open(pack);
-    const dasd::CheckReport report = dasd::check_pack(image);
+    const emu::dasd::CheckReport report = emu::dasd::check_pack(image);
     EXPECT_TRUE(report.accepted());
-    dasd::ImageVolumeStore store(image);
-    dasd::Volume volume(store);
+    emu::dasd::ImageVolumeStore store(image);
+    emu::dasd::Volume volume(store);
     // 20,000 bytes are 6 blocks, 3 tracks with the EOF: the 2-track primary and a secondary.
     EXPECT_EQ(volume.find("ANIM.SCNT.LIB")->extents.size(), 2u);
 }

@@ -35,10 +35,10 @@ protected:
     std::filesystem::path dir;
 };
 
-std::vector<dasd::Bytes> blocks_of(int n, std::uint8_t seed) {
-    std::vector<dasd::Bytes> out;
+std::vector<emu::dasd::Bytes> blocks_of(int n, std::uint8_t seed) {
+    std::vector<emu::dasd::Bytes> out;
     for (int b = 0; b < n; ++b) {
-        dasd::Bytes block(3'520);
+        emu::dasd::Bytes block(3'520);
         for (std::size_t i = 0; i < block.size(); ++i) {
             block[i] = static_cast<std::uint8_t>(seed + b * 7 + i);
         }
@@ -48,18 +48,18 @@ std::vector<dasd::Bytes> blocks_of(int n, std::uint8_t seed) {
 }
 
 // Builds the same volume and dataset on a pack, through the given store.
-void build(dasd::VolumeStore& store) {
-    dasd::Volume::init(store, "ANIM01", "M44");
-    dasd::Volume volume(store);
-    volume.set_today(dasd::DasdDate{.year = 1972, .day = 100});
-    volume.put_sequential("ANIM.UPIC.LIB", dasd::DatasetAttributes{}, dasd::SpaceRequest{},
+void build(emu::dasd::VolumeStore& store) {
+    emu::dasd::Volume::init(store, "ANIM01", "M44");
+    emu::dasd::Volume volume(store);
+    volume.set_today(emu::dasd::DasdDate{.year = 1972, .day = 100});
+    volume.put_sequential("ANIM.UPIC.LIB", emu::dasd::DatasetAttributes{}, emu::dasd::SpaceRequest{},
                           blocks_of(5, 3));
 }
 
 // The same, offline on the pack image.
 void build_offline(const std::filesystem::path& path) {
     dev::CkdImage image = dev::CkdImage::open(path);
-    dasd::ImageVolumeStore store(image);
+    emu::dasd::ImageVolumeStore store(image);
     build(store);
     image.sync();
 }
@@ -89,7 +89,7 @@ TEST_F(ChannelVolumeStoreTest, OnlineAndOfflineBuildTheSamePack) {
                 << "cylinder " << cylinder << " head " << head;
         }
     }
-    EXPECT_TRUE(dasd::check_pack(b).accepted());
+    EXPECT_TRUE(emu::dasd::check_pack(b).accepted());
 }
 
 TEST_F(ChannelVolumeStoreTest, OnlineReadsWhatOfflineWrote) {
@@ -99,7 +99,7 @@ TEST_F(ChannelVolumeStoreTest, OnlineReadsWhatOfflineWrote) {
     Installation& m = *t.machine;
     m.disk(0).mount(dev::CkdImage::open(path));
     ChannelVolumeStore online(m.supervisor(), m.disk_address(0), m.disk(0));
-    dasd::Volume volume(online);
+    emu::dasd::Volume volume(online);
     EXPECT_EQ(volume.label().volser, "ANIM01");
     const auto found = volume.find("ANIM.UPIC.LIB");
     ASSERT_TRUE(found.has_value());

@@ -5,7 +5,7 @@
 
 #include <fstream>
 
-namespace dasd {
+namespace emu::dasd {
 namespace {
 
 using test::new_volume;
@@ -205,4 +205,4 @@ TEST(Checker, NoVolumeLabel) {
 }
 
 } // namespace
-} // namespace dasd
+} // namespace emu::dasd

@@ -1,9 +1,9 @@
 // `m44 pack` as the operator runs it: init, ls, put (text, binary, members), get, check, and
 // the bad inputs (a wrong header, a truncated image, a bad name, a line longer than LRECL).
-#include "emulator/frontend/cmd_pack.h"
+#include "frontend/cmd_pack.h"
 #include "pack_test_support.h"
 
-namespace dasd {
+namespace emu::dasd {
 namespace {
 
 using test::read_file;
@@ -124,4 +124,4 @@ TEST(PackCommand, BadInputsAreClearErrors) {
 }
 
 } // namespace
-} // namespace dasd
+} // namespace emu::dasd

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-namespace dasd {
+namespace emu::dasd {
 namespace {
 
 Bytes hex(std::string_view text) {
@@ -214,4 +214,4 @@ TEST(Dscb, RecfmTextAndParse) {
 }
 
 } // namespace
-} // namespace dasd
+} // namespace emu::dasd

@@ -3,11 +3,11 @@
 // byte-identical data; a pack made by dasdload lists and reads here, and the checker accepts it
 // with exactly dasdload's known quirks as notes. The tools must be on PATH; a missing tool fails.
 #include "emulator/dasd/pack_checker.h"
-#include "emulator/frontend/cmd_pack.h"
+#include "frontend/cmd_pack.h"
 #include "emulator/text/ebcdic.h"
 #include "pack_test_support.h"
 
-namespace dasd {
+namespace emu::dasd {
 namespace {
 
 using test::quoted;
@@ -160,4 +160,4 @@ TEST(Hercules, DasdinitAloneIsNoVtocHereEither) {
 }
 
 } // namespace
-} // namespace dasd
+} // namespace emu::dasd

@@ -13,7 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-namespace dasd {
+namespace emu::dasd {
 namespace {
 
 using test::pattern;
@@ -190,4 +190,4 @@ TEST_F(KillTest, AfterNMilliseconds) {
 }
 
 } // namespace
-} // namespace dasd
+} // namespace emu::dasd

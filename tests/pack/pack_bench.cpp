@@ -11,8 +11,8 @@ namespace {
 
 constexpr std::size_t dataset_bytes = 1 << 20;
 
-std::vector<dasd::Bytes> blocks() {
-    std::vector<dasd::Bytes> out;
+std::vector<emu::dasd::Bytes> blocks() {
+    std::vector<emu::dasd::Bytes> out;
     for (std::size_t at = 0; at < dataset_bytes; at += 3520) {
         out.emplace_back(std::min<std::size_t>(3520, dataset_bytes - at) / 80 * 80, 0xC1);
     }
@@ -24,19 +24,19 @@ struct Pack {
     Pack() {
         std::filesystem::remove(path);
         dev::CkdImage image = dev::CkdImage::create(path);
-        dasd::ImageVolumeStore store(image);
-        dasd::Volume::init(store, "BENCH1", "BENCH");
+        emu::dasd::ImageVolumeStore store(image);
+        emu::dasd::Volume::init(store, "BENCH1", "BENCH");
     }
     ~Pack() { std::filesystem::remove(path); }
 };
 
-const dasd::DatasetAttributes fb80{dasd::dsorg_ps, dasd::recfm_f | dasd::recfm_blocked, 80, 3520};
+const emu::dasd::DatasetAttributes fb80{emu::dasd::dsorg_ps, emu::dasd::recfm_f | emu::dasd::recfm_blocked, 80, 3520};
 
 void BM_PutSequential(benchmark::State& state) {
     Pack pack;
     dev::CkdImage image = dev::CkdImage::open(pack.path);
-    dasd::ImageVolumeStore store(image);
-    dasd::Volume volume(store);
+    emu::dasd::ImageVolumeStore store(image);
+    emu::dasd::Volume volume(store);
     const auto data = blocks();
     std::size_t bytes = 0;
     for (const auto& b : data) {
@@ -55,8 +55,8 @@ BENCHMARK(BM_PutSequential)->Unit(benchmark::kMillisecond);
 void BM_GetSequential(benchmark::State& state) {
     Pack pack;
     dev::CkdImage image = dev::CkdImage::open(pack.path);
-    dasd::ImageVolumeStore store(image);
-    dasd::Volume volume(store);
+    emu::dasd::ImageVolumeStore store(image);
+    emu::dasd::Volume volume(store);
     const auto data = blocks();
     volume.put_sequential("BENCH.DATA", fb80, {}, data);
     std::size_t bytes = 0;

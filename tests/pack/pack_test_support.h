@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-namespace dasd::test {
+namespace emu::dasd::test {
 
 // A fresh directory for the test's packs, removed at the end.
 class ScratchDir : public emu::test::ScratchDir {
@@ -71,4 +71,4 @@ inline std::string run_tool(const std::string& tool, const std::string& argument
     return emu::test::capture(command);
 }
 
-} // namespace dasd::test
+} // namespace emu::dasd::test

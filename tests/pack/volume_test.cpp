@@ -4,7 +4,7 @@
 #include "emulator/dasd/pack_checker.h"
 #include "pack_test_support.h"
 
-namespace dasd {
+namespace emu::dasd {
 namespace {
 
 using test::new_volume;
@@ -291,4 +291,4 @@ TEST(Volume, ABlankPackIsNotAVolume) {
 }
 
 } // namespace
-} // namespace dasd
+} // namespace emu::dasd

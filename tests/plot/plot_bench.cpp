@@ -1,7 +1,7 @@
 // Host speed of the 835's film output: frames a second written as 1,024 x 1,024 PNG files for a
 // frame of 2,000 vectors (the full raster, no lens mask), and the rendering alone. Run by hand;
 // the figure is recorded in docs/plotter-835.md ("Benchmark").
-#include "emulator/frontend/film/film_writer.h"
+#include "frontend/film/film_writer.h"
 
 #include <benchmark/benchmark.h>
 #include <filesystem>

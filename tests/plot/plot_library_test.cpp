@@ -2,8 +2,8 @@
 // tape off line, the golden frames of the known plot, the emulated time of a known plot, and
 // `m44 plot`.
 #include "devices/plotter_835/plot_controller.h"
-#include "emulator/frontend/cmd_plot.h"
-#include "emulator/frontend/film/film_writer.h"
+#include "frontend/cmd_plot.h"
+#include "frontend/film/film_writer.h"
 #include "emulator/plotting/symbol_font.h"
 #include "tests/plot/plot_rig.h"
 

@@ -1,6 +1,6 @@
-// The core map picture (emulator/frontend/raster/core_map_draw.h): bands where the addresses say,
+// The core map picture (frontend/raster/core_map_draw.h): bands where the addresses say,
 // the used part solid and the rest pale, the array area enlarged beside storage (R-O3, R-M1).
-#include "emulator/frontend/raster/core_map_draw.h"
+#include "frontend/raster/core_map_draw.h"
 
 #include <gtest/gtest.h>
 

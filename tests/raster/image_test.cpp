@@ -1,6 +1,6 @@
-// Tests of the image files (emulator/frontend/image/image_file.h): PNG and TIFF round trips
+// Tests of the image files (frontend/image/image_file.h): PNG and TIFF round trips
 // are bit exact, errors are reported, and the tolerance comparison counts what it should.
-#include "emulator/frontend/image/image_file.h"
+#include "frontend/image/image_file.h"
 
 #include <filesystem>
 #include <gtest/gtest.h>

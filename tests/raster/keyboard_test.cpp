@@ -1,6 +1,6 @@
 // Tests of the function keyboard picture and its hit testing
-// (emulator/frontend/raster/function_keyboard.h).
-#include "emulator/frontend/raster/function_keyboard.h"
+// (frontend/raster/function_keyboard.h).
+#include "frontend/raster/function_keyboard.h"
 
 #include <gtest/gtest.h>
 

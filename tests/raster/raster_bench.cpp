@@ -1,6 +1,6 @@
 // Host time to rasterise one 1024 x 1024 face of a full buffer's worth of vectors (~2000), for
 // docs/display-rendering.md. Not a test; run by hand: ./raster_bench
-#include "emulator/frontend/raster/phosphor_raster.h"
+#include "frontend/raster/phosphor_raster.h"
 
 #include <benchmark/benchmark.h>
 

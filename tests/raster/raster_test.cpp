@@ -1,7 +1,7 @@
-// Tests of the phosphor rasteriser (emulator/frontend/raster/phosphor_raster.h) and the
+// Tests of the phosphor rasteriser (frontend/raster/phosphor_raster.h) and the
 // stroke-list text format: determinism, where a stroke lights, intensity, persistence, sizes.
-#include "emulator/frontend/raster/phosphor_raster.h"
-#include "emulator/frontend/raster/stroke_text.h"
+#include "frontend/raster/phosphor_raster.h"
+#include "frontend/raster/stroke_text.h"
 
 #include <cmath>
 #include <gtest/gtest.h>

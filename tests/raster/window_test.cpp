@@ -1,9 +1,9 @@
-// The live window against the headless raster (emulator/frontend/window/display_window.h):
+// The live window against the headless raster (frontend/window/display_window.h):
 // opens a hidden window, shows a known stroke list, reads the framebuffer back and compares
 // the face with render() of the same strokes, and the panel with the software keyboard.
 // Tolerance: at most 0.1 % of pixels may differ by more than 2 levels (docs/display-rendering.md;
 // measured under Xvfb + llvmpipe: 0). Returns 77 (skipped) when there is no X display.
-#include "emulator/frontend/window/display_window.h"
+#include "frontend/window/display_window.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -13,8 +13,8 @@ namespace emu::test {
 
 inline void init_volume(const std::filesystem::path& pack, const std::string& volser = "ANIM01") {
     dev::CkdImage image = dev::CkdImage::create(pack);
-    dasd::ImageVolumeStore store(image);
-    dasd::Volume::init(store, volser, "M44");
+    emu::dasd::ImageVolumeStore store(image);
+    emu::dasd::Volume::init(store, volser, "M44");
     image.sync();
 }
 

@@ -2,7 +2,7 @@
 // its arguments): the labelled layout it writes, the listing, extraction of F, FB, V and U data
 // sets, and bad arguments and bad input refused with the tape left as it was.
 #include "devices/tape_2400/tape_labels.h"
-#include "emulator/frontend/cmd_tape.h"
+#include "frontend/cmd_tape.h"
 #include "tests/tape/tape_test_support.h"
 
 #include <gtest/gtest.h>

@@ -5,7 +5,7 @@
 // we read tapes made by hetinit and hetupd. The tools must be on PATH: a missing one fails.
 #include "devices/tape_2400/tape_labels.h"
 #include "emulator/core/error.h"
-#include "emulator/frontend/cmd_tape.h"
+#include "frontend/cmd_tape.h"
 #include "tests/support/host_tools.h"
 #include "tests/tape/tape_test_support.h"
 

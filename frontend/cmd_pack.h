@@ -1,0 +1,22 @@
+// `m44 pack`: the operator's utilities for OS/360 volumes on 2314 pack images (Hercules CKD),
+// in the way of Hercules' dasdinit, dasdload, dasdls, dasdseq and dasdcat. They work on the
+// image file directly (as a DASD librarian's utility, not through the emulated channel):
+// `init` writes a new volume (IPL records, VOL1, VTOC), `ls` lists the VTOC, `put` stores a
+// host file as a sequential dataset or a PDS member, `get` extracts one, `check` runs the
+// strict pack checker. See docs/volumes-2314.md.
+#pragma once
+
+#include "frontend/commands.h"
+
+namespace emu::cli {
+
+// m44 pack init PACK VOLSER [--owner NAME] [--vtoc-tracks N] [--alternates]
+// m44 pack ls PACK
+// m44 pack put PACK DSNAME HOSTFILE [--recfm F|FB|V|VB|U] [--lrecl N] [--blksize N]
+//              [--member NAME] [--binary] [--space TRK|CYL] [--primary N] [--secondary N]
+//              [--directory N]
+// m44 pack get PACK DSNAME[(MEMBER)] HOSTFILE [--binary]
+// m44 pack check PACK
+int pack_command(Args args);
+
+} // namespace emu::cli

@@ -1,0 +1,229 @@
+// `m44 run`: the main job, the demonstration of the thesis's first two levels
+// (animsys/jobs/motion_job.h) on a fresh pack: the shipped MAN and WOMAN deck loaded through the
+// 2540, RUN mapped onto WOMAN as WOMRUN, both shown on the 2250 frame by frame and plotted on the
+// 835, the per-frame report and the core map printed on the 1403. Headless it writes the 2250's
+// face as images, the film frames with a contact sheet, the core maps as pictures, the listing and
+// the report; with --window the 2250 plays the frames live, paced to 24 a second of host time.
+#include "animsys/jobs/motion_job.h"
+#include "animsys/library/libraries.h"
+#include "emulator/core/error.h"
+#include "emulator/core/host_file.h"
+#include "emulator/dasd/image_volume_store.h"
+#include "frontend/commands.h"
+#include "frontend/film/film_writer.h"
+#include "frontend/image/image_file.h"
+#include "frontend/lib/core_map_view.h"
+#include "frontend/raster/phosphor_raster.h"
+#include "frontend/window/display_window.h"
+#include "tapes/embedded_decks.h"
+
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+namespace emu::cli {
+
+namespace {
+
+constexpr int face_pixels = 768;
+constexpr int bezel_pixels = 24;
+
+std::string file_name(std::string label) {
+    for (char& c : label) {
+        c = c == ' ' ? '_' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+    return label;
+}
+
+// Every picture the 2250 shows: an image of its face, and in a window, live.
+class FaceSink final : public anim::ShownPictureSink {
+public:
+    FaceSink(std::filesystem::path folder, front::DisplayWindow* window, bool step)
+        : m_folder(std::move(folder)), m_window(window), m_step(step) {}
+
+    void shown(const anim::ShownPicture& picture) override {
+        const front::Image face = front::render(picture.face->strokes, face_pixels);
+        char number[16];
+        std::snprintf(number, sizeof number, "%03d_", ++m_count);
+        const std::filesystem::path path = m_folder / (number + file_name(picture.label) + ".png");
+        if (const auto written =
+                front::write_image(path.string(), front::frame_face(face, bezel_pixels));
+            !written.ok()) {
+            throw ConfigError("2250 face " + path.string() + ": " + written.error);
+        }
+        if (m_window != nullptr && !m_closed) {
+            m_window->show(*picture.face, front::FunctionKeyboardView{});
+            if (m_step) {
+                // Step by step (R-V5): the next picture when a key, a function key or the pen
+                // is pressed.
+                for (;;) {
+                    const front::WindowInput input = m_window->poll();
+                    if (input.close) {
+                        m_closed = true;
+                        break;
+                    }
+                    if (!input.keys.empty() || !input.function_keys.empty() || !input.pen.empty()) {
+                        break;
+                    }
+                    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+                }
+                return;
+            }
+            // A person watching: a frame a 24th of a second of host time (R-V3).
+            std::this_thread::sleep_until(m_next);
+            m_next = std::chrono::steady_clock::now() + std::chrono::microseconds(41'667);
+            m_closed = m_window->poll().close;
+        }
+    }
+    int count() const { return m_count; }
+
+private:
+    std::filesystem::path m_folder;
+    front::DisplayWindow* m_window;
+    bool m_step = false;
+    int m_count = 0;
+    bool m_closed = false;
+    std::chrono::steady_clock::time_point m_next = std::chrono::steady_clock::now();
+};
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+    ReplacingFile file(path.string(), "report");
+    file.stream() << text;
+    file.commit();
+}
+
+void write_core_map(const std::filesystem::path& path, const anim::CoreSnapshot& snapshot) {
+    const front::Image image = front::draw_core_map(front::core_map_picture(
+        snapshot, "CORE MAP " + snapshot.when + ": " + std::to_string(snapshot.usage.arrays) +
+                      " ARRAYS, " + std::to_string(snapshot.usage.in_use) + " BYTES"));
+    if (const auto written = front::write_image(path.string(), image); !written.ok()) {
+        throw ConfigError("core map " + path.string() + ": " + written.error);
+    }
+}
+
+} // namespace
+
+int run_command(Args args) {
+    const Options options(args, {"--deck", "--out", "--every", "--storage"},
+                          {"--window", "--step", "--skeletons", "--stick", "--no-film"});
+    if (!options.usable("run")) {
+        return exit_usage;
+    }
+    const auto config = installation_config(options, "run");
+    if (!config) {
+        return exit_usage;
+    }
+    anim::MotionJobOptions job;
+    if (const auto every = options.value("--every")) {
+        const auto n = parse_number(*every);
+        if (!n || *n < 1 || *n > 24) {
+            std::cerr << "m44 run: --every " << *every << ": give 1 to 24 (every nth frame)\n";
+            return exit_usage;
+        }
+        job.every_nth = static_cast<int>(*n);
+    }
+    if (options.flag("--step") && !options.flag("--window")) {
+        std::cerr << "m44 run: --step needs --window\n";
+        return exit_usage;
+    }
+    job.skeletons = options.flag("--skeletons");
+    job.stick_figures = options.flag("--stick");
+    job.film = !options.flag("--no-film");
+
+    // The deck is checked whole before anything runs or any file is touched.
+    std::string deck_name = "MANWOMAN";
+    std::vector<dev::CardImage> deck;
+    if (const auto path = options.value("--deck")) {
+        deck_name = *path;
+        deck = dev::parse_deck(read_host_file(*path, "card deck"), *path);
+    } else {
+        deck = dev::parse_deck(embedded_manwoman_deck(), deck_name);
+    }
+
+    const std::filesystem::path out = options.value("--out").value_or("m44-out");
+    // The job's own folders start empty, so that no picture of an earlier run is left among them.
+    std::filesystem::remove_all(out / "faces");
+    std::filesystem::remove_all(out / "film");
+    std::filesystem::create_directories(out / "faces");
+    const std::filesystem::path pack_path = out / "anim01.2314";
+    std::filesystem::remove(pack_path); // a fresh pack every run: the same inputs, the same bytes
+    {
+        // The operator's utility: a new volume ANIM01, as m44 pack init writes it.
+        dev::CkdImage image = dev::CkdImage::create(pack_path);
+        emu::dasd::ImageVolumeStore store(image);
+        emu::dasd::Volume::init(store, "ANIM01", "M44");
+        image.sync();
+    }
+
+    std::ostringstream paper;
+    HostBindings host{
+        .printer_paper = &paper, .console_paper = &std::cout, .console_keyboard = nullptr};
+    Installation installation(*config, host);
+    std::cout << installation.describe() << "\n1052 console:\n";
+    installation.disk(0).mount(dev::CkdImage::open(pack_path));
+    DatasetServices services(installation);
+    services.mount(0);
+    anim::Libraries libraries(installation, services, 0);
+    const Ticks format_start = installation.supervisor().now();
+    libraries.format();
+    const Ticks format_ns = installation.supervisor().now() - format_start;
+    anim::ArrayArea area(installation.supervisor());
+
+    std::unique_ptr<front::DisplayWindow> window;
+    if (options.flag("--window")) {
+        std::string error;
+        window = front::DisplayWindow::open(front::WindowOptions{}, error);
+        if (!window) {
+            std::cerr << "m44 run: --window: " << error << "\n";
+            return exit_failure;
+        }
+    }
+    FaceSink faces(out / "faces", window.get(), options.flag("--step"));
+    const anim::MotionJobReport report =
+        anim::run_motion_job(installation, services, libraries, area, deck, deck_name, job, &faces);
+    libraries.close();
+    installation.printer().flush();
+    installation.disk(0).pack()->sync();
+
+    // The film the 835 exposed.
+    front::FilmWriterOptions film_options;
+    film_options.folder = out / "film";
+    film_options.contact_sheet = true;
+    film_options.progress = nullptr;
+    front::FilmWriter film(film_options);
+    for (const dev::FilmFrame& frame : installation.plotter().take_frames()) {
+        film.write(frame);
+    }
+    const front::FilmSummary film_summary = film.finish();
+
+    write_core_map(out / "core_map_busiest.png", report.busiest);
+    write_core_map(out / "core_map_end.png", report.at_end);
+    write_text(out / "listing.txt", paper.str());
+    std::ostringstream text;
+    text << "LIBRARIES FORMATTED ON ANIM01 IN " << static_cast<double>(format_ns) / 1e6
+         << " MS (EMULATED)\n\n"
+         << report.text() << "\nCORE " << report.busiest.when << ":\n"
+         << report.busiest.text;
+    write_text(out / "report.txt", text.str());
+
+    std::cout << "\nLIBRARIES FORMATTED ON ANIM01 IN " << static_cast<double>(format_ns) / 1e6
+              << " MS (EMULATED)\n\n"
+              << report.text() << "\nreport (with the core map): " << (out / "report.txt").string()
+              << "\n1403 printer output: " << (out / "listing.txt").string()
+              << "\n2250 faces: " << faces.count() << " images in " << (out / "faces").string()
+              << "\n835 film: " << film_summary.frames << " frames in " << (out / "film").string();
+    if (film_summary.contact_sheet) {
+        std::cout << ", contact sheet " << film_summary.contact_sheet->string();
+    }
+    std::cout << "\ncore maps: " << (out / "core_map_busiest.png").string() << ", "
+              << (out / "core_map_end.png").string() << "\nthe pack: " << pack_path.string()
+              << " (m44 lib ls " << pack_path.string() << ")\n";
+    return report.load.load ? exit_ok : exit_failure;
+}
+
+} // namespace emu::cli

@@ -1,0 +1,420 @@
+// `m44 tape`: init, ls, put and get on AWSTAPE reels of the 2400-series tape units, working on
+// the image directly like Hercules' hetinit/hetmap/hetupd/hetget; see cmd_tape.h. Labels follow
+// IBM OS Tape Labels (GC28-6680) through devices/tape_2400/tape_labels.h; the blocking of F, FB,
+// V, VB and U records follows the OS/360 record formats (IBM OS Data Management Services
+// GC26-3746, "Record Formats").
+#include "frontend/cmd_tape.h"
+
+#include "devices/tape_2400/aws_tape.h"
+#include "devices/tape_2400/tape_labels.h"
+#include "emulator/core/error.h"
+#include "emulator/core/host_file.h"
+
+#include <charconv>
+#include <chrono>
+#include <exception>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace emu::cli {
+
+namespace {
+
+constexpr std::uint32_t max_blksize = 32'760; // the OS/360 limit for a block
+
+constexpr std::string_view usage =
+    "usage: m44 tape init TAPE VOLSER [--owner NAME]\n"
+    "       m44 tape ls TAPE\n"
+    "       m44 tape put TAPE DSNAME HOSTFILE [--recfm F|FB|V|VB|U] [--lrecl N] [--blksize N]\n"
+    "                    [--density 800|1600] [--created YYYY.DDD]\n"
+    "       m44 tape get TAPE FILENO HOSTFILE\n";
+
+int usage_error(const std::string& problem) {
+    std::cerr << "m44 tape: " << problem << "\n" << usage;
+    return exit_usage;
+}
+
+dev::TapeDate today() {
+    const HostDate date = host_date();
+    return dev::TapeDate{.year = date.year, .day = date.day};
+}
+
+std::optional<dev::TapeDate> parse_date(std::string_view text) {
+    const std::size_t dot = text.find('.');
+    if (dot == std::string_view::npos) {
+        return std::nullopt;
+    }
+    const auto year = parse_number(text.substr(0, dot));
+    const auto day = parse_number(text.substr(dot + 1));
+    if (!year || !day || *year < 1900 || *year > 2099 || *day < 1 || *day > 366) {
+        return std::nullopt;
+    }
+    return dev::TapeDate{.year = static_cast<int>(*year), .day = static_cast<int>(*day)};
+}
+
+std::string date_text(const dev::TapeDate& date) {
+    if (date.year == 0) {
+        return "-";
+    }
+    std::ostringstream out;
+    out << date.year << "." << std::setw(3) << std::setfill('0') << date.day;
+    return out.str();
+}
+
+std::string recfm_text(const dev::TapeFile& file) {
+    if (!file.hdr2) {
+        return "?";
+    }
+    std::string text(1, file.hdr2->recfm);
+    if (file.hdr2->block_attribute != ' ') {
+        text += file.hdr2->block_attribute;
+    }
+    return text;
+}
+
+int init(Args args) {
+    const Options options(args.subspan(1), {"--owner"}, {});
+    if (!options.error().empty() || options.words().size() != 2) {
+        return usage_error(options.error().empty() ? "init needs TAPE and VOLSER"
+                                                   : options.error());
+    }
+    const std::string& path = options.words()[0];
+    const std::string& volser = options.words()[1];
+    if (const std::string problem = dev::check_volser(volser); !problem.empty()) {
+        std::cerr << "m44 tape init: " << problem << "\n";
+        return exit_failure;
+    }
+    std::error_code error;
+    if (std::filesystem::exists(path, error)) {
+        std::cerr << "m44 tape init: '" << path
+                  << "' exists; it is left as it is (remove it to make a new volume)\n";
+        return exit_failure;
+    }
+    const dev::LabelRecord vol1 = dev::build_vol1(
+        dev::Vol1Label{.volser = volser, .owner = options.value("--owner").value_or("")});
+    const dev::LabelRecord hdr1 = dev::build_dummy_hdr1();
+    const std::vector<dev::AwsRecord> records{
+        {.data = {vol1.begin(), vol1.end()}},
+        {.data = {hdr1.begin(), hdr1.end()}},
+        {.data = {}, .tape_mark = true},
+    };
+    const std::vector<std::uint8_t> bytes = dev::AwsTape::encode(records);
+    ReplacingFile out(path, "AWS tape image");
+    out.stream().write(reinterpret_cast<const char*>(bytes.data()),
+                       static_cast<std::streamsize>(bytes.size()));
+    out.commit();
+    std::cout << path << ": volume " << volser << " initialised (VOL1, dummy HDR1, tape mark)\n";
+    return exit_ok;
+}
+
+int list(Args args) {
+    if (args.size() != 2) {
+        return usage_error("ls needs TAPE");
+    }
+    dev::AwsTape tape = dev::AwsTape::open(args[1], dev::AwsTape::Access::read_only);
+    const dev::TapeDirectory directory = dev::read_directory(tape);
+    std::cout << args[1] << ": " << tape.block_count() << " blocks and tape marks, "
+              << tape.file_bytes() << " bytes of image\n";
+    if (!directory.labelled()) {
+        std::cout << "unlabelled tape\n";
+        std::cout << "file  blocks       bytes  min block  max block\n";
+        for (const auto& file : directory.files) {
+            std::cout << std::setw(4) << file.number << std::setw(8) << file.blocks << std::setw(12)
+                      << file.bytes << std::setw(11) << file.min_block << std::setw(11)
+                      << file.max_block << "\n";
+        }
+        return exit_ok;
+    }
+    std::cout << "VOL1 volume " << directory.vol1->volser << ", owner '" << directory.vol1->owner
+              << "'\n";
+    std::cout << "file  data set name        recfm  lrecl  blksize  density  created   "
+                 "blocks       bytes\n";
+    for (const auto& file : directory.files) {
+        std::cout << std::setw(4) << file.number << "  " << std::left << std::setw(19)
+                  << file.hdr1->dataset_id << "  " << std::setw(5) << recfm_text(file) << std::right
+                  << std::setw(7) << (file.hdr2 ? file.hdr2->lrecl : 0) << std::setw(9)
+                  << (file.hdr2 ? file.hdr2->blksize : 0) << std::setw(9)
+                  << (file.hdr2 ? (file.hdr2->density == '3'   ? "1600"
+                                   : file.hdr2->density == '2' ? "800"
+                                                               : "?")
+                                : "-")
+                  << "  " << std::left << std::setw(8) << date_text(file.hdr1->created)
+                  << std::right << std::setw(8) << file.blocks << std::setw(12) << file.bytes
+                  << "\n";
+    }
+    if (directory.files.empty()) {
+        std::cout << "(no data sets)\n";
+    }
+    if (directory.incomplete) {
+        // A put that was cut short: its labels or data end early; the next put writes over it.
+        const auto& file = *directory.incomplete;
+        std::cout << std::setw(4) << file.number << "  "
+                  << (file.hdr1 ? file.hdr1->dataset_id : std::string("?"))
+                  << "  incomplete: " << directory.incomplete_reason
+                  << " (the next put writes over it)\n";
+    }
+    return exit_ok;
+}
+
+// The host file as blocks of the record format; throws emu::InputError when it does not fit.
+struct Blocking {
+    char recfm = 'U';
+    bool blocked = false;
+    std::uint32_t lrecl = 0;
+    std::uint32_t blksize = max_blksize;
+};
+
+std::vector<std::vector<std::uint8_t>>
+block_records(const std::string& bytes, const Blocking& blocking, const std::string& host) {
+    std::vector<std::vector<std::uint8_t>> blocks;
+    const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.data());
+    if (blocking.recfm == 'F' || blocking.recfm == 'U') {
+        if (blocking.recfm == 'F' && bytes.size() % blocking.lrecl != 0) {
+            throw InputError("host file '" + host + "' holds " + std::to_string(bytes.size()) +
+                             " bytes, not a whole number of " + std::to_string(blocking.lrecl) +
+                             "-byte records");
+        }
+        for (std::size_t at = 0; at < bytes.size(); at += blocking.blksize) {
+            const std::size_t n = std::min<std::size_t>(blocking.blksize, bytes.size() - at);
+            blocks.emplace_back(data + at, data + at + n);
+        }
+        return blocks;
+    }
+    // V and VB: the host file holds the records with their 4-byte record descriptor words.
+    std::vector<std::uint8_t> block;
+    auto close_block = [&] {
+        if (!block.empty()) {
+            const auto length = static_cast<std::uint16_t>(block.size() + 4);
+            const std::uint8_t bdw[4] = {static_cast<std::uint8_t>(length >> 8),
+                                         static_cast<std::uint8_t>(length & 0xFF), 0, 0};
+            block.insert(block.begin(), bdw, bdw + 4);
+            blocks.push_back(std::move(block));
+            block.clear();
+        }
+    };
+    std::size_t at = 0;
+    std::size_t record = 1;
+    while (at < bytes.size()) {
+        if (bytes.size() - at < 4) {
+            throw InputError("host file '" + host + "', record " + std::to_string(record) +
+                             " at byte " + std::to_string(at) + ": a truncated RDW");
+        }
+        const std::uint32_t length = (std::uint32_t{data[at]} << 8) | data[at + 1];
+        if (length < 5 || length > blocking.lrecl || data[at + 2] != 0 || data[at + 3] != 0 ||
+            length > bytes.size() - at) {
+            throw InputError("host file '" + host + "', record " + std::to_string(record) +
+                             " at byte " + std::to_string(at) + ": RDW length " +
+                             std::to_string(length) + " is not 5 to LRECL " +
+                             std::to_string(blocking.lrecl) +
+                             " with zero bytes 2-3 within the file");
+        }
+        if (!blocking.blocked || block.size() + 4 + length > blocking.blksize) {
+            close_block();
+        }
+        block.insert(block.end(), data + at, data + at + length);
+        at += length;
+        ++record;
+    }
+    close_block();
+    return blocks;
+}
+
+std::optional<Blocking> blocking_of(const Options& options) {
+    Blocking blocking;
+    const std::string recfm = options.value("--recfm").value_or("U");
+    if (recfm != "F" && recfm != "FB" && recfm != "V" && recfm != "VB" && recfm != "U") {
+        std::cerr << "m44 tape put: --recfm " << recfm << ": give F, FB, V, VB or U\n";
+        return std::nullopt;
+    }
+    blocking.recfm = recfm[0];
+    blocking.blocked = recfm.size() == 2;
+    // Numbers kept as plain values with a "given" flag (0 = not given).
+    std::uint32_t lrecl = 0;
+    std::uint32_t blksize = 0;
+    bool bad = false;
+    if (const auto text = options.value("--lrecl")) {
+        const auto value = parse_number(*text);
+        bad = bad || !value || *value == 0 || *value > max_blksize;
+        lrecl = value.value_or(0);
+    }
+    if (const auto text = options.value("--blksize")) {
+        const auto value = parse_number(*text);
+        bad = bad || !value || *value == 0 || *value > max_blksize;
+        blksize = value.value_or(0);
+    }
+    if (bad) {
+        std::cerr << "m44 tape put: --lrecl and --blksize are numbers from 1 to 32760\n";
+        return std::nullopt;
+    }
+    std::string problem;
+    switch (blocking.recfm) {
+    case 'U':
+        if (lrecl != 0) {
+            problem = "RECFM U has no LRECL";
+        }
+        blocking.blksize = blksize != 0 ? blksize : max_blksize;
+        break;
+    case 'F':
+        if (lrecl == 0) {
+            problem = "RECFM " + recfm + " needs --lrecl";
+            break;
+        }
+        if (blocking.blocked && blksize == 0) {
+            problem = "RECFM FB needs --blksize";
+            break;
+        }
+        blocking.lrecl = lrecl;
+        blocking.blksize = blksize != 0 ? blksize : lrecl;
+        if (!blocking.blocked && blocking.blksize != blocking.lrecl) {
+            problem = "RECFM F needs BLKSIZE = LRECL";
+        } else if (blocking.blksize % blocking.lrecl != 0) {
+            problem = "RECFM FB needs a BLKSIZE that is a multiple of LRECL";
+        }
+        break;
+    default: // V, VB
+        blocking.lrecl = lrecl != 0 ? lrecl : max_blksize - 4;
+        blocking.blksize = blksize != 0 ? blksize : blocking.lrecl + 4;
+        if (blocking.lrecl < 5 || blocking.blksize < blocking.lrecl + 4) {
+            problem = "RECFM " + recfm + " needs LRECL >= 5 and BLKSIZE >= LRECL + 4";
+        }
+        break;
+    }
+    if (!problem.empty()) {
+        std::cerr << "m44 tape put: " << problem << "\n";
+        return std::nullopt;
+    }
+    return blocking;
+}
+
+int put(Args args) {
+    const Options options(args.subspan(1),
+                          {"--recfm", "--lrecl", "--blksize", "--density", "--created"}, {});
+    if (!options.error().empty() || options.words().size() != 3) {
+        return usage_error(options.error().empty() ? "put needs TAPE, DSNAME and HOSTFILE"
+                                                   : options.error());
+    }
+    const std::string& path = options.words()[0];
+    const std::string& dsname = options.words()[1];
+    const std::string& host = options.words()[2];
+    if (const std::string problem = dev::check_dsname(dsname); !problem.empty()) {
+        std::cerr << "m44 tape put: " << problem << "\n";
+        return exit_failure;
+    }
+    const auto blocking = blocking_of(options);
+    if (!blocking) {
+        return exit_usage;
+    }
+    const std::string density = options.value("--density").value_or("1600");
+    if (density != "800" && density != "1600") {
+        std::cerr << "m44 tape put: --density " << density << ": give 800 or 1600\n";
+        return exit_usage;
+    }
+    dev::TapeDate created = today();
+    if (const auto text = options.value("--created")) {
+        const auto date = parse_date(*text);
+        if (!date) {
+            std::cerr << "m44 tape put: --created " << *text << ": give YYYY.DDD\n";
+            return exit_usage;
+        }
+        created = *date;
+    }
+    // Everything is read and checked before the tape is opened for writing.
+    const auto blocks = block_records(read_host_file(host, "host file"), *blocking, host);
+    dev::AwsTape tape = dev::AwsTape::open(path, dev::AwsTape::Access::read_write);
+    const dev::TapeDirectory directory = dev::read_directory(tape);
+    if (!directory.labelled()) {
+        std::cerr << "m44 tape put: '" << path
+                  << "' has no VOL1 label: put appends labelled data sets only\n";
+        return exit_failure;
+    }
+    dev::DataSetLabel1 hdr1;
+    hdr1.dataset_id = dev::dataset_id_of(dsname);
+    hdr1.volser = directory.vol1->volser;
+    hdr1.dataset_sequence = static_cast<std::uint16_t>(directory.files.size() + 1);
+    hdr1.created = created;
+    dev::DataSetLabel2 hdr2;
+    hdr2.recfm = blocking->recfm;
+    hdr2.blksize = blocking->blksize;
+    hdr2.lrecl = blocking->lrecl;
+    hdr2.density = density == "1600" ? '3' : '2';
+    hdr2.job_step = "M44TAPE /PUT";
+    hdr2.block_attribute = blocking->blocked ? 'B' : ' ';
+    dev::append_labelled_file(tape, directory, hdr1, hdr2, blocks);
+    std::uint64_t bytes = 0;
+    for (const auto& block : blocks) {
+        bytes += block.size();
+    }
+    std::cout << path << ": data set " << hdr1.dataset_sequence << " " << dsname << " written, "
+              << blocks.size() << " blocks, " << bytes << " bytes\n";
+    return exit_ok;
+}
+
+int get(Args args) {
+    if (args.size() != 4) {
+        return usage_error("get needs TAPE, FILENO and HOSTFILE");
+    }
+    const auto number = parse_number(args[2]);
+    dev::AwsTape tape = dev::AwsTape::open(args[1], dev::AwsTape::Access::read_only);
+    const dev::TapeDirectory directory = dev::read_directory(tape);
+    if (!number || *number == 0 || *number > directory.files.size()) {
+        std::cerr << "m44 tape get: '" << args[1] << "' has " << directory.files.size()
+                  << " files; there is no file " << args[2] << "\n";
+        return exit_failure;
+    }
+    const dev::TapeFile& file = directory.files[*number - 1];
+    const bool variable = file.hdr2 && file.hdr2->recfm == 'V';
+    ReplacingFile out(args[3], "host file");
+    tape.seek(file.first_block);
+    std::vector<std::uint8_t> block;
+    for (std::size_t i = 0; i < file.blocks; ++i) {
+        tape.read_forward(block);
+        std::size_t from = 0;
+        if (variable) {
+            // Strip the block descriptor word; the records keep their RDWs.
+            const std::size_t bdw = block.size() >= 4 ? (std::size_t{block[0]} << 8) | block[1] : 0;
+            if (bdw != block.size()) {
+                throw InputError("tape '" + args[1] + "', block " +
+                                 std::to_string(file.first_block + i + 1) + ": BDW " +
+                                 std::to_string(bdw) + " but the block holds " +
+                                 std::to_string(block.size()) + " bytes");
+            }
+            from = 4;
+        }
+        out.stream().write(reinterpret_cast<const char*>(block.data() + from),
+                           static_cast<std::streamsize>(block.size() - from));
+    }
+    out.commit();
+    std::cout << args[3] << ": file " << *number << " of '" << args[1] << "', " << file.blocks
+              << " blocks\n";
+    return exit_ok;
+}
+
+} // namespace
+
+int tape_command(Args args) {
+    if (args.empty()) {
+        return usage_error("give init, ls, put or get");
+    }
+    try {
+        if (args[0] == "init") {
+            return init(args);
+        }
+        if (args[0] == "ls") {
+            return list(args);
+        }
+        if (args[0] == "put") {
+            return put(args);
+        }
+        if (args[0] == "get") {
+            return get(args);
+        }
+    } catch (const std::exception& error) {
+        std::cerr << "m44 tape " << args[0] << ": " << error.what() << "\n";
+        return exit_failure;
+    }
+    return usage_error("unknown tape subcommand '" + args[0] + "'");
+}
+
+} // namespace emu::cli

@@ -1,0 +1,19 @@
+// `m44 tape`: operator utilities for 2400-series tape reels held as AWSTAPE images, in the way of
+// Hercules' hetinit, hetmap/tapemap, hetupd and hetget. They work on the image file directly (as
+// a tape librarian's utility, not through the emulated channel): `init` writes a new labelled
+// volume (VOL1 and IEHINITT's dummy HDR1), `ls` lists its files and labels, `put` appends a
+// labelled data set, `get` extracts one. See docs/tape-2400.md.
+#pragma once
+
+#include "frontend/commands.h"
+
+namespace emu::cli {
+
+// m44 tape init TAPE VOLSER [--owner NAME]
+// m44 tape ls TAPE
+// m44 tape put TAPE DSNAME HOSTFILE [--recfm F|FB|V|VB|U] [--lrecl N] [--blksize N]
+//              [--density 800|1600] [--created YYYY.DDD]
+// m44 tape get TAPE FILENO HOSTFILE
+int tape_command(Args args);
+
+} // namespace emu::cli

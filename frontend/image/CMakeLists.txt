@@ -1,0 +1,16 @@
+# m44_image: PNG/TIFF files of faces through OpenImageIO (the only target linking it), and
+# image comparison for tests. See docs/display-rendering.md.
+#
+# OpenImageIO is found through pkg-config, not its CMake config: Debian 12's
+# OpenImageIOTargets.cmake fails at configure time when openimageio-tools is not installed
+# (imported executables such as /usr/bin/iconvert are missing) and, when it does load, names
+# /usr/include/opencv4, which nothing installs (shared/reference/toolchain-probe.md 2). The .pc
+# file has neither problem.
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(M44_OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
+
+add_library(m44_image STATIC image_file.cpp)
+target_include_directories(m44_image PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(m44_image PUBLIC cxx_std_20)
+target_link_libraries(m44_image PUBLIC m44_raster PRIVATE PkgConfig::M44_OIIO)

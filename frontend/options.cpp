@@ -1,0 +1,110 @@
+// The m44 command line's option reader; see commands.h.
+#include "frontend/commands.h"
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <iostream>
+
+namespace emu::cli {
+
+Options::Options(Args args, std::vector<std::string_view> valued,
+                 std::vector<std::string_view> flags) {
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& arg = args[i];
+        if (arg.rfind("--", 0) != 0) {
+            m_words.push_back(arg);
+            continue;
+        }
+        if (std::find(flags.begin(), flags.end(), arg) != flags.end()) {
+            m_flags.push_back(arg);
+            continue;
+        }
+        if (std::find(valued.begin(), valued.end(), arg) == valued.end()) {
+            m_error = "unknown option " + arg;
+            return;
+        }
+        if (i + 1 >= args.size()) {
+            m_error = "option " + arg + " needs a value";
+            return;
+        }
+        if (value(arg)) {
+            m_error = "option " + arg + " is given twice";
+            return;
+        }
+        m_values.emplace_back(arg, args[++i]);
+    }
+}
+
+std::optional<std::string> Options::value(std::string_view name) const {
+    for (const auto& [key, value] : m_values) {
+        if (key == name) {
+            return value;
+        }
+    }
+    return std::nullopt;
+}
+
+bool Options::flag(std::string_view name) const {
+    return std::find(m_flags.begin(), m_flags.end(), name) != m_flags.end();
+}
+
+bool Options::usable(std::string_view command) const {
+    if (!m_error.empty()) {
+        std::cerr << "m44 " << command << ": " << m_error << "\n";
+        return false;
+    }
+    if (!m_words.empty()) {
+        std::cerr << "m44 " << command << ": unexpected argument " << m_words.front() << "\n";
+        return false;
+    }
+    return true;
+}
+
+std::optional<InstallationConfig> installation_config(const Options& options,
+                                                      std::string_view command) {
+    InstallationConfig config;
+    if (const auto size = options.value("--storage")) {
+        const auto bytes = parse_storage_size(*size);
+        if (!bytes) {
+            std::cerr << "m44 " << command << ": --storage " << *size
+                      << ": give 32K, 64K, 128K or 256K\n";
+            return std::nullopt;
+        }
+        config.storage_bytes = *bytes;
+    }
+    return config;
+}
+
+std::optional<std::uint32_t> parse_number(std::string_view text) {
+    std::uint32_t value = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || error != std::errc{} || end != text.data() + text.size()) {
+        return std::nullopt;
+    }
+    return value;
+}
+
+HostDate host_date() {
+    const auto now = std::chrono::floor<std::chrono::days>(std::chrono::system_clock::now());
+    const std::chrono::year_month_day date{now};
+    const auto first = std::chrono::sys_days{date.year() / std::chrono::January / 1};
+    return HostDate{static_cast<int>(date.year()), static_cast<int>((now - first).count()) + 1};
+}
+
+std::optional<std::uint32_t> parse_storage_size(std::string_view text) {
+    std::uint32_t multiplier = 1;
+    if (!text.empty() && (text.back() == 'K' || text.back() == 'k')) {
+        multiplier = 1024;
+        text.remove_suffix(1);
+    }
+    std::uint32_t value = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc{} || end != text.data() + text.size() || text.empty() ||
+        value > 0xFFFFFFFFu / multiplier) {
+        return std::nullopt;
+    }
+    return value * multiplier;
+}
+
+} // namespace emu::cli
