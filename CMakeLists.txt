@@ -14,6 +14,7 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 include(CTest)
+include(cmake/m44.cmake)
 
 add_subdirectory(emulator)
 add_subdirectory(devices)

@@ -2,7 +2,7 @@
 # array area of emulated core (docs/layouts.md sections 2-10 and 13), its libraries and indexes on
 # the 2314 packs through the dataset services (sections 11 and 12), and the batch input of
 # R-I6 (docs/batch-input.md).
-add_library(m44_animsys STATIC
+m44_library(m44_animsys SOURCES
   core/array_area.cpp
   core/upic_array.cpp
   core/spic_array.cpp
@@ -41,7 +41,4 @@ add_library(m44_animsys STATIC
   display/picture_display.cpp
   display/film_output.cpp
   display/buffer_loads.cpp
-)
-target_link_libraries(m44_animsys PUBLIC m44_machine m44_hfp m44_text m44_datasets m44_graphics
-                      m44_plotting)
-target_include_directories(m44_animsys PUBLIC ${PROJECT_SOURCE_DIR})
+  DEPENDS m44_services m44_tape_labels m44_hfp m44_text m44_datasets m44_graphics m44_plotting)

@@ -1,14 +1,10 @@
 # The unit-record devices of the installation: 2540 card reader and 1403 printer (on the 2821
 # control unit) and the 1052-7 console typewriter. They see the machine only through the
 # channel's Subchannel interface (emulator/channel/io_device.h).
-add_library(m44_devices STATIC
-  common/sense.cpp
-  reader_2540/card_reader_2540.cpp
-  printer_1403/printer_1403.cpp
-  console_1052/console_1052.cpp)
-target_include_directories(m44_devices PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(m44_devices PUBLIC m44_channel m44_text)
-target_compile_features(m44_devices PUBLIC cxx_std_20)
+m44_library(m44_devices
+  SOURCES common/sense.cpp reader_2540/card_reader_2540.cpp printer_1403/printer_1403.cpp
+          console_1052/console_1052.cpp
+  DEPENDS m44_channel m44_text)
 
 # The devices on the high-speed multiplexors, one folder (and library) each.
 add_subdirectory(disk_2314)

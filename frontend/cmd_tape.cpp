@@ -1,14 +1,14 @@
 // `m44 tape`: init, ls, put and get on AWSTAPE reels of the 2400-series tape units, working on
 // the image directly like Hercules' hetinit/hetmap/hetupd/hetget; see cmd_tape.h. Labels follow
-// IBM OS Tape Labels (GC28-6680) through devices/tape_2400/tape_labels.h; the blocking of F, FB,
+// IBM OS Tape Labels (GC28-6680) through emulator/tape_labels/tape_labels.h; the blocking of F, FB,
 // V, VB and U records follows the OS/360 record formats (IBM OS Data Management Services
 // GC26-3746, "Record Formats").
 #include "frontend/cmd_tape.h"
 
 #include "devices/tape_2400/aws_tape.h"
-#include "devices/tape_2400/tape_labels.h"
 #include "emulator/core/error.h"
 #include "emulator/core/host_file.h"
+#include "emulator/tape_labels/tape_labels.h"
 
 #include <charconv>
 #include <chrono>
@@ -36,12 +36,12 @@ int usage_error(const std::string& problem) {
     return exit_usage;
 }
 
-dev::TapeDate today() {
+emu::TapeDate today() {
     const HostDate date = host_date();
-    return dev::TapeDate{.year = date.year, .day = date.day};
+    return emu::TapeDate{.year = date.year, .day = date.day};
 }
 
-std::optional<dev::TapeDate> parse_date(std::string_view text) {
+std::optional<emu::TapeDate> parse_date(std::string_view text) {
     const std::size_t dot = text.find('.');
     if (dot == std::string_view::npos) {
         return std::nullopt;
@@ -51,10 +51,10 @@ std::optional<dev::TapeDate> parse_date(std::string_view text) {
     if (!year || !day || *year < 1900 || *year > 2099 || *day < 1 || *day > 366) {
         return std::nullopt;
     }
-    return dev::TapeDate{.year = static_cast<int>(*year), .day = static_cast<int>(*day)};
+    return emu::TapeDate{.year = static_cast<int>(*year), .day = static_cast<int>(*day)};
 }
 
-std::string date_text(const dev::TapeDate& date) {
+std::string date_text(const emu::TapeDate& date) {
     if (date.year == 0) {
         return "-";
     }
@@ -63,7 +63,7 @@ std::string date_text(const dev::TapeDate& date) {
     return out.str();
 }
 
-std::string recfm_text(const dev::TapeFile& file) {
+std::string recfm_text(const emu::TapeFile& file) {
     if (!file.hdr2) {
         return "?";
     }
@@ -82,7 +82,7 @@ int init(Args args) {
     }
     const std::string& path = options.words()[0];
     const std::string& volser = options.words()[1];
-    if (const std::string problem = dev::check_volser(volser); !problem.empty()) {
+    if (const std::string problem = emu::check_volser(volser); !problem.empty()) {
         std::cerr << "m44 tape init: " << problem << "\n";
         return exit_failure;
     }
@@ -92,9 +92,9 @@ int init(Args args) {
                   << "' exists; it is left as it is (remove it to make a new volume)\n";
         return exit_failure;
     }
-    const dev::LabelRecord vol1 = dev::build_vol1(
-        dev::Vol1Label{.volser = volser, .owner = options.value("--owner").value_or("")});
-    const dev::LabelRecord hdr1 = dev::build_dummy_hdr1();
+    const emu::LabelRecord vol1 = emu::build_vol1(
+        emu::Vol1Label{.volser = volser, .owner = options.value("--owner").value_or("")});
+    const emu::LabelRecord hdr1 = emu::build_dummy_hdr1();
     const std::vector<dev::AwsRecord> records{
         {.data = {vol1.begin(), vol1.end()}},
         {.data = {hdr1.begin(), hdr1.end()}},
@@ -114,7 +114,7 @@ int list(Args args) {
         return usage_error("ls needs TAPE");
     }
     dev::AwsTape tape = dev::AwsTape::open(args[1], dev::AwsTape::Access::read_only);
-    const dev::TapeDirectory directory = dev::read_directory(tape);
+    const emu::TapeDirectory directory = emu::read_directory(tape);
     std::cout << args[1] << ": " << tape.block_count() << " blocks and tape marks, "
               << tape.file_bytes() << " bytes of image\n";
     if (!directory.labelled()) {
@@ -298,7 +298,7 @@ int put(Args args) {
     const std::string& path = options.words()[0];
     const std::string& dsname = options.words()[1];
     const std::string& host = options.words()[2];
-    if (const std::string problem = dev::check_dsname(dsname); !problem.empty()) {
+    if (const std::string problem = emu::check_dsname(dsname); !problem.empty()) {
         std::cerr << "m44 tape put: " << problem << "\n";
         return exit_failure;
     }
@@ -311,7 +311,7 @@ int put(Args args) {
         std::cerr << "m44 tape put: --density " << density << ": give 800 or 1600\n";
         return exit_usage;
     }
-    dev::TapeDate created = today();
+    emu::TapeDate created = today();
     if (const auto text = options.value("--created")) {
         const auto date = parse_date(*text);
         if (!date) {
@@ -323,25 +323,25 @@ int put(Args args) {
     // Everything is read and checked before the tape is opened for writing.
     const auto blocks = block_records(read_host_file(host, "host file"), *blocking, host);
     dev::AwsTape tape = dev::AwsTape::open(path, dev::AwsTape::Access::read_write);
-    const dev::TapeDirectory directory = dev::read_directory(tape);
+    const emu::TapeDirectory directory = emu::read_directory(tape);
     if (!directory.labelled()) {
         std::cerr << "m44 tape put: '" << path
                   << "' has no VOL1 label: put appends labelled data sets only\n";
         return exit_failure;
     }
-    dev::DataSetLabel1 hdr1;
-    hdr1.dataset_id = dev::dataset_id_of(dsname);
+    emu::DataSetLabel1 hdr1;
+    hdr1.dataset_id = emu::dataset_id_of(dsname);
     hdr1.volser = directory.vol1->volser;
     hdr1.dataset_sequence = static_cast<std::uint16_t>(directory.files.size() + 1);
     hdr1.created = created;
-    dev::DataSetLabel2 hdr2;
+    emu::DataSetLabel2 hdr2;
     hdr2.recfm = blocking->recfm;
     hdr2.blksize = blocking->blksize;
     hdr2.lrecl = blocking->lrecl;
     hdr2.density = density == "1600" ? '3' : '2';
     hdr2.job_step = "M44TAPE /PUT";
     hdr2.block_attribute = blocking->blocked ? 'B' : ' ';
-    dev::append_labelled_file(tape, directory, hdr1, hdr2, blocks);
+    emu::append_labelled_file(tape, directory, hdr1, hdr2, blocks);
     std::uint64_t bytes = 0;
     for (const auto& block : blocks) {
         bytes += block.size();
@@ -357,13 +357,13 @@ int get(Args args) {
     }
     const auto number = parse_number(args[2]);
     dev::AwsTape tape = dev::AwsTape::open(args[1], dev::AwsTape::Access::read_only);
-    const dev::TapeDirectory directory = dev::read_directory(tape);
+    const emu::TapeDirectory directory = emu::read_directory(tape);
     if (!number || *number == 0 || *number > directory.files.size()) {
         std::cerr << "m44 tape get: '" << args[1] << "' has " << directory.files.size()
                   << " files; there is no file " << args[2] << "\n";
         return exit_failure;
     }
-    const dev::TapeFile& file = directory.files[*number - 1];
+    const emu::TapeFile& file = directory.files[*number - 1];
     const bool variable = file.hdr2 && file.hdr2->recfm == 'V';
     ReplacingFile out(args[3], "host file");
     tape.seek(file.first_block);

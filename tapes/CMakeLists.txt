@@ -17,9 +17,7 @@ foreach(deck demo manwoman)
   list(APPEND embedded_cpp ${out})
 endforeach()
 
-add_library(m44_tapes STATIC ${embedded_cpp})
-target_include_directories(m44_tapes PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_features(m44_tapes PUBLIC cxx_std_20)
+m44_library(m44_tapes SOURCES ${embedded_cpp})
 
 # Card images: 80-byte EBCDIC records, as the 2540 would read them.
 set(deck_sources demo manwoman)

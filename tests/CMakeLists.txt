@@ -1,12 +1,15 @@
 # Tests: one GoogleTest binary per folder, each case registered with CTest; benchmarks are built
 # (Google Benchmark) and run once as a smoke test, their figures recorded in docs/performance.md.
 find_package(GTest CONFIG REQUIRED)
+find_package(benchmark CONFIG REQUIRED)
 include(GoogleTest)
+# Tests include from the top of the tree like the sources do.
+include_directories(${PROJECT_SOURCE_DIR})
 
 function(m44_gtest name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main)
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 120)
 endfunction()
 
 m44_gtest(unit_tests unit
@@ -36,6 +39,21 @@ m44_gtest(system_tests system
   system/list_job_test.cpp
   system/supervisor_waits_test.cpp)
 target_link_libraries(system_tests PRIVATE m44_jobs m44_tapes)
+
+# The layers (cmake/layers.txt, docs/architecture.md): every #include within its layer; and the
+# check itself catches a breach, naming the file, the line and the include.
+add_test(NAME architecture.layers
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+                 -DLAYERS=${PROJECT_SOURCE_DIR}/cmake/layers.txt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layers_check.cmake)
+set_tests_properties(architecture.layers PROPERTIES LABELS architecture
+  PASS_REGULAR_EXPRESSION "layers_check: [0-9]+ files, [0-9]+ includes, every one within its layer")
+add_test(NAME architecture.layers_check_names_a_breach
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/data/layers
+                 -DLAYERS=${CMAKE_CURRENT_SOURCE_DIR}/data/layers/layers.txt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layers_check.cmake)
+set_tests_properties(architecture.layers_check_names_a_breach PROPERTIES LABELS architecture
+  PASS_REGULAR_EXPRESSION "1 include\\(s\\) break.*low/c.cpp:3: #include \"high/b.h\": low may not include high")
 
 # The command line, as a person runs it.
 add_test(NAME cli.help COMMAND m44 --help)

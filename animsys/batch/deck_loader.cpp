@@ -81,7 +81,7 @@ int with_interpolation(int frames, int factor) {
 
 class Loader {
 public:
-    Loader(emu::Installation& m, ArrayArea& area, Libraries& lib, const Deck& deck,
+    Loader(emu::SystemServices& m, ArrayArea& area, Libraries& lib, const Deck& deck,
            LoadOptions options)
         : m_s(m.supervisor()), m_area(area), m_lib(lib), m_deck(deck), m_options(options),
           m_builder(area) {}
@@ -891,7 +891,7 @@ std::string LoadReport::text() const {
     return out;
 }
 
-LoadReport load_deck(emu::Installation& installation, ArrayArea& area, Libraries& libraries,
+LoadReport load_deck(emu::SystemServices& installation, ArrayArea& area, Libraries& libraries,
                      const Deck& deck, LoadOptions options) {
     return Loader(installation, area, libraries, deck, options).run();
 }

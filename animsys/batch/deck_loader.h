@@ -15,8 +15,8 @@
 
 #include "animsys/batch/deck.h"
 #include "animsys/core/array_area.h"
-#include "devices/reader_2540/card_reader_2540.h"
-#include "emulator/machine/installation.h"
+#include "emulator/services/system_services.h"
+#include "emulator/text/card_image.h"
 
 #include <array>
 #include <cstdint>
@@ -93,13 +93,13 @@ private:
 // Checks, builds and files the whole deck (see the top of this file). Throws emu::InputError
 // "card N (KEYWORD NAME[, FIELD]): WHAT" for a bad reference, a taken name, a hinge row that is
 // no hinge, CORE FULL ...; nothing is stored then and core is as it was.
-LoadReport load_deck(emu::Installation& installation, ArrayArea& area, Libraries& libraries,
+LoadReport load_deck(emu::SystemServices& installation, ArrayArea& area, Libraries& libraries,
                      const Deck& deck, LoadOptions options = {});
 
 // The cards in the 2540's hopper, read one Read CCW (X'02', 80 bytes) a card into the 80 bytes
 // at `buffer`, the CCW at `ccw` (8 bytes), until the reader answers unit exception at the end
 // of the deck. Each image becomes a Card (card_from_image), numbered from 1.
-std::vector<Card> read_cards(emu::Installation& installation, std::uint32_t buffer,
+std::vector<Card> read_cards(emu::SystemServices& installation, std::uint32_t buffer,
                              std::uint32_t ccw);
 
 // The LOAD overlay segment's size: its code stand-in and its card, line and CCW areas.
@@ -122,8 +122,8 @@ struct LoadJobReport {
 // (load_deck) and listed on the 1403 (one line an item: kind, name, bytes, library, block and
 // offset, references). Its buffers and CCWs are in the LOAD overlay segment. A refused deck
 // is printed with its message and nothing is stored; I/O errors throw std::runtime_error.
-LoadJobReport run_load_job(emu::Installation& installation, ArrayArea& area, Libraries& libraries,
-                           const std::vector<dev::CardImage>& deck, const std::string& deck_name,
+LoadJobReport run_load_job(emu::SystemServices& installation, ArrayArea& area, Libraries& libraries,
+                           const std::vector<emu::CardImage>& deck, const std::string& deck_name,
                            LoadOptions options = {});
 
 // A library form read back into core through its view's load() (UpicArray, SpicArray,

@@ -47,14 +47,14 @@ void check_io(const emu::IoResult& result, const char* what) {
 
 } // namespace
 
-std::vector<Card> read_cards(emu::Installation& m, std::uint32_t buffer, std::uint32_t ccw) {
+std::vector<Card> read_cards(emu::SystemServices& m, std::uint32_t buffer, std::uint32_t ccw) {
     emu::Supervisor& s = m.supervisor();
     emu::CoreStorage& core = m.storage();
     std::vector<Card> cards;
     for (;;) {
         emu::ChannelProgramWriter program(core, ccw, 8);
         program.add(read_card, buffer, 0, 80);
-        const emu::IoResult read = s.execute(m.config().addresses.reader, ccw);
+        const emu::IoResult read = s.execute(m.addresses().reader, ccw);
         check_io(read, "read on the 2540");
         if (read.unit_exception()) {
             return cards; // the end of the deck
@@ -87,14 +87,14 @@ std::string LoadJobReport::text() const {
     return out;
 }
 
-LoadJobReport run_load_job(emu::Installation& m, ArrayArea& area, Libraries& libraries,
-                           const std::vector<dev::CardImage>& deck, const std::string& deck_name,
+LoadJobReport run_load_job(emu::SystemServices& m, ArrayArea& area, Libraries& libraries,
+                           const std::vector<emu::CardImage>& deck, const std::string& deck_name,
                            LoadOptions options) {
     emu::Supervisor& s = m.supervisor();
     LoadJobReport report;
     const emu::Ticks job_start = s.now();
     const emu::Ticks cpu_start = s.cpu().total_ns();
-    const std::uint64_t lines_start = m.printer().lines_printed();
+    const std::uint64_t lines_start = m.printer_lines_printed();
 
     emu::OverlaySupervisor& overlays = m.overlays();
     const auto declared = overlays.find("LOAD");
@@ -104,7 +104,7 @@ LoadJobReport run_load_job(emu::Installation& m, ArrayArea& area, Libraries& lib
     s.write_console("M44 LOAD JOB STARTED: " + deck_name + ", " + std::to_string(deck.size()) +
                     " CARDS");
 
-    m.reader().load_cards(deck);
+    m.operator_loads_reader(deck);
     const emu::Ticks t = s.now();
     const std::vector<Card> cards = read_cards(m, base + card_buffer, base + ccw_area);
     report.cards = cards.size();
@@ -136,7 +136,7 @@ LoadJobReport run_load_job(emu::Installation& m, ArrayArea& area, Libraries& lib
     s.write_console("M44 LOAD JOB ENDED: " +
                     (report.load ? std::to_string(report.load->items.size()) + " ITEMS STORED"
                                  : std::string("DECK REFUSED")));
-    report.lines = m.printer().lines_printed() - lines_start;
+    report.lines = m.printer_lines_printed() - lines_start;
     report.elapsed_ns = s.now() - job_start;
     report.cpu_ns = s.cpu().total_ns() - cpu_start;
     return report;

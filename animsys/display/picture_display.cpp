@@ -4,7 +4,6 @@
 #include "animsys/display/picture_display.h"
 
 #include "animsys/core/upic_array.h"
-#include "devices/display_2250/display_2250_font.h"
 #include "emulator/text/ebcdic.h"
 
 #include <array>
@@ -212,7 +211,7 @@ void check_picture(ArrayArea& area, const Picture& picture) {
     }
     for (std::size_t i = 0; i < title.size(); ++i) {
         const std::uint8_t code = emu::ascii_to_ebcdic(title[i]);
-        if (code != dev::Font2250::space_code && !dev::Font2250::drawable(code)) {
+        if (!gfx::ptext_drawable(code)) {
             throw ArrayError(what + ": title: character " + std::to_string(i + 1) + " ('" +
                              title.substr(i, 1) + "') is not in the 2250's character set");
         }

@@ -91,7 +91,7 @@ std::vector<ArrayHandle> handles_of(const CompletedPicture& picture) {
 }
 
 // Installs the job's segments on the pack unless they are there, and reads them from it.
-std::unique_ptr<emu::PackSegmentLibrary> segments_on_the_pack(emu::Installation& m,
+std::unique_ptr<emu::PackSegmentLibrary> segments_on_the_pack(emu::SystemServices& m,
                                                               emu::DatasetServices& services) {
     emu::OverlaySupervisor& overlays = m.overlays();
     std::vector<emu::SegmentImage> images;
@@ -115,7 +115,7 @@ std::unique_ptr<emu::PackSegmentLibrary> segments_on_the_pack(emu::Installation&
     return std::make_unique<emu::PackSegmentLibrary>(services);
 }
 
-emu::Ticks enter(emu::Installation& m, const char* segment) {
+emu::Ticks enter(emu::SystemServices& m, const char* segment) {
     return m.overlays().enter(*m.overlays().find(segment));
 }
 
@@ -189,9 +189,9 @@ std::string MotionJobReport::text() const {
     return out;
 }
 
-MotionJobReport run_motion_job(emu::Installation& m, emu::DatasetServices& services,
+MotionJobReport run_motion_job(emu::SystemServices& m, emu::DatasetServices& services,
                                Libraries& libraries, ArrayArea& area,
-                               const std::vector<dev::CardImage>& deck,
+                               const std::vector<emu::CardImage>& deck,
                                const std::string& deck_name, const MotionJobOptions& options,
                                ShownPictureSink* sink) {
     emu::Supervisor& s = m.supervisor();
@@ -229,13 +229,14 @@ MotionJobReport run_motion_job(emu::Installation& m, emu::DatasetServices& servi
     const std::vector<std::string> sequences{options.source_sequence, options.mapped_sequence};
     {
         // The display's buffer in core lives as long as the pass.
-        emu::graphics::DisplayLibrary graphics(s, m.config().addresses.display, m.display());
+        emu::graphics::DisplayLibrary graphics(s, m.addresses().display, m.display_instrument());
         PictureDisplay display(area, graphics);
         BufferLoads loads(services, 0);
         auto show = [&](const Picture& picture, const std::string& label) {
             PictureReport r = display.show(picture);
             if (sink != nullptr) {
-                sink->shown(ShownPicture{.label = label, .face = &m.display().last_regeneration()});
+                sink->shown(ShownPicture{.label = label,
+                                         .face = &m.display_instrument().last_regeneration()});
             }
             return r;
         };
@@ -305,7 +306,7 @@ MotionJobReport run_motion_job(emu::Installation& m, emu::DatasetServices& servi
             report.grid = display.show_frames(options.source_sequence + " FMT12", cells);
             if (sink != nullptr) {
                 sink->shown(ShownPicture{.label = options.source_sequence + " FMT12",
-                                         .face = &m.display().last_regeneration()});
+                                         .face = &m.display_instrument().last_regeneration()});
             }
         }
     }
@@ -316,7 +317,7 @@ MotionJobReport run_motion_job(emu::Installation& m, emu::DatasetServices& servi
         t = s.now();
         report.segment_load_ns += enter(m, "FILM");
         emu::plotting::CalCompPlotter plotter(s);
-        FilmOutput film(area, plotter, m.config().addresses.plotter);
+        FilmOutput film(area, plotter, m.addresses().plotter);
         for (const std::string& name : sequences) {
             SequenceFrames frames(area, libraries, name);
             for (int k = 1; k <= frames.frame_count(); k += std::max(options.every_nth, 1)) {

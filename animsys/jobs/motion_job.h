@@ -31,7 +31,8 @@
 
 namespace anim {
 
-// One picture the 2250 showed, as the device regenerated it.
+// One picture the 2250 showed, as the instrument on the 2250 read its regeneration (no 360
+// program sees this; the front end draws the face from it).
 struct ShownPicture {
     std::string label;             // e.g. "RUN FRAME 3", "MAN"
     const dev::Regeneration* face; // valid during the call only
@@ -92,9 +93,9 @@ struct MotionJobReport {
 // Runs the job. The pack on drive 0 must hold the libraries, open in `libraries`; the deck is
 // the cards to load (the shipped MAN and WOMAN deck by default in the front end). A refused
 // deck ends the job after the load (report.load.error says why).
-MotionJobReport run_motion_job(emu::Installation& installation, emu::DatasetServices& services,
+MotionJobReport run_motion_job(emu::SystemServices& installation, emu::DatasetServices& services,
                                Libraries& libraries, ArrayArea& area,
-                               const std::vector<dev::CardImage>& deck,
+                               const std::vector<emu::CardImage>& deck,
                                const std::string& deck_name, const MotionJobOptions& options,
                                ShownPictureSink* sink);
 

@@ -16,7 +16,7 @@ constexpr std::size_t line_bytes = 132;
 
 } // namespace
 
-emu::Ticks print_listing(emu::Installation& m, const PrinterArea& area,
+emu::Ticks print_listing(emu::SystemServices& m, const PrinterArea& area,
                          const std::vector<std::string>& lines, const std::string& job) {
     emu::Supervisor& s = m.supervisor();
     emu::CoreStorage& core = m.storage();
@@ -32,7 +32,7 @@ emu::Ticks print_listing(emu::Installation& m, const PrinterArea& area,
         }
         program.add(write_space_1, area.line_buffer, emu::Ccw::suppress_length,
                     static_cast<std::uint16_t>(line_bytes));
-        const emu::IoResult printed = s.execute(m.config().addresses.printer, area.ccw_area);
+        const emu::IoResult printed = s.execute(m.addresses().printer, area.ccw_area);
         if (!printed.ok() && !printed.unit_exception()) {
             throw std::runtime_error(job + ": line on the 1403: " + printed.describe());
         }

@@ -6,7 +6,7 @@
 // docs/devices-unit-record.md.
 #pragma once
 
-#include "emulator/machine/installation.h"
+#include "emulator/services/system_services.h"
 
 #include <cstdint>
 #include <string>
@@ -21,7 +21,7 @@ struct PrinterArea {
 
 // Prints the lines; returns the emulated time it took. An I/O error throws std::runtime_error
 // naming the job.
-emu::Ticks print_listing(emu::Installation& installation, const PrinterArea& area,
+emu::Ticks print_listing(emu::SystemServices& installation, const PrinterArea& area,
                          const std::vector<std::string>& lines, const std::string& job);
 
 // Text split at its newlines into lines.

@@ -16,16 +16,20 @@ constexpr std::size_t slot(IndexId index) {
     return static_cast<std::size_t>(index) - 1;
 }
 
-const emu::dasd::DatasetAttributes item_attributes{
-    .dsorg = emu::dasd::dsorg_ps, .recfm = emu::dasd::recfm_f, .lrecl = block_bytes, .blksize = block_bytes};
+const emu::dasd::DatasetAttributes item_attributes{.dsorg = emu::dasd::dsorg_ps,
+                                                   .recfm = emu::dasd::recfm_f,
+                                                   .lrecl = block_bytes,
+                                                   .blksize = block_bytes};
 const emu::dasd::DatasetAttributes index_attributes{.dsorg = emu::dasd::dsorg_ps,
-                                               .recfm = emu::dasd::recfm_f | emu::dasd::recfm_blocked,
-                                               .lrecl = index_row_bytes,
-                                               .blksize = block_bytes};
+                                                    .recfm = emu::dasd::recfm_f |
+                                                             emu::dasd::recfm_blocked,
+                                                    .lrecl = index_row_bytes,
+                                                    .blksize = block_bytes};
 const emu::dasd::DatasetAttributes seq_attributes{.dsorg = emu::dasd::dsorg_ps,
-                                             .recfm = emu::dasd::recfm_f | emu::dasd::recfm_blocked,
-                                             .lrecl = seq_row_bytes,
-                                             .blksize = block_bytes};
+                                                  .recfm =
+                                                      emu::dasd::recfm_f | emu::dasd::recfm_blocked,
+                                                  .lrecl = seq_row_bytes,
+                                                  .blksize = block_bytes};
 
 constexpr std::array<LibraryId, library_count> every_library{
     LibraryId::upic, LibraryId::spic, LibraryId::seq,  LibraryId::angt,
@@ -73,7 +77,7 @@ ItemInUseError::ItemInUseError(const ItemRef& item, std::vector<ItemRef> dependa
       }()),
       m_dependants(std::move(dependants)) {}
 
-Libraries::Libraries(emu::Installation& installation, emu::DatasetServices& services, int drive)
+Libraries::Libraries(emu::SystemServices& installation, emu::DatasetServices& services, int drive)
     : m_installation(installation), m_services(services), m_drive(drive) {}
 
 Libraries::~Libraries() {
@@ -103,11 +107,11 @@ void Libraries::format(const LibrarySpace& space) {
         }
     }
     const emu::dasd::SpaceRequest index_space{.unit = emu::dasd::SpaceUnit::tracks,
-                                         .primary = space.index_tracks,
-                                         .secondary = space.index_secondary};
+                                              .primary = space.index_tracks,
+                                              .secondary = space.index_secondary};
     const emu::dasd::SpaceRequest library_space{.unit = emu::dasd::SpaceUnit::tracks,
-                                           .primary = space.library_tracks,
-                                           .secondary = space.library_secondary};
+                                                .primary = space.library_tracks,
+                                                .secondary = space.library_secondary};
     for (const IndexId index : all_indexes) {
         m_services.allocate(m_drive, index_dsname(index), index_attributes, index_space);
     }

@@ -11,7 +11,7 @@
 #include "animsys/library/index_rows.h"
 #include "emulator/core/error.h"
 #include "emulator/datasets/dataset_services.h"
-#include "emulator/machine/installation.h"
+#include "emulator/services/system_services.h"
 
 #include <array>
 #include <cstdint>
@@ -85,7 +85,7 @@ struct SceneTables {
 class Libraries {
 public:
     // The libraries on the pack of 2314 drive `drive` (mounted in services).
-    Libraries(emu::Installation& installation, emu::DatasetServices& services, int drive);
+    Libraries(emu::SystemServices& installation, emu::DatasetServices& services, int drive);
     ~Libraries();
     Libraries(const Libraries&) = delete;
     Libraries& operator=(const Libraries&) = delete;
@@ -219,7 +219,7 @@ private:
     Bytes read_tape_file(int drive, const std::string& volser, std::uint16_t file,
                          const std::string& dsname, std::uint32_t len);
 
-    emu::Installation& m_installation;
+    emu::SystemServices& m_installation;
     emu::DatasetServices& m_services;
     int m_drive;
     std::array<std::optional<emu::DatasetHandle>, 8> m_indexes{};

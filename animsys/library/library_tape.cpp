@@ -1,13 +1,14 @@
 // R-S7, "items can be put on tape" (l. 2400-2402): an item with no dependants goes to a 2401
 // tape as one IBM standard-labelled file (IBM OS Tape Labels GC28-6680; the layout of
-// devices/tape_2400/tape_labels.h: VOL1, then for each file HDR1 HDR2 TM data TM EOF1 EOF2 TM,
+// emulator/tape_labels/tape_labels.h: VOL1, then for each file HDR1 HDR2 TM data TM EOF1 EOF2 TM,
 // and TM TM at the end), every block moved by a channel program through the supervisor. The
 // tape must have been initialised by the operator (`m44 tape init TAPE ANIMnn`, as IEHINITT):
 // the item's row keeps ADDR = (nn, file number) and FLAGS X'40' while it is on tape only.
 #include "animsys/library/libraries.h"
-#include "devices/tape_2400/tape_labels.h"
 #include "emulator/dasd/dscb.h"
+#include "emulator/services/tape_commands.h"
 #include "emulator/supervisor/channel_program.h"
+#include "emulator/tape_labels/tape_labels.h"
 
 #include <cctype>
 
@@ -15,7 +16,7 @@ namespace anim {
 
 namespace {
 
-using TapeCommand = dev::Tape2400::Command;
+using emu::TapeCommand;
 constexpr std::uint8_t op(TapeCommand c) {
     return static_cast<std::uint8_t>(c);
 }
@@ -72,13 +73,13 @@ std::string Libraries::tape_volser(int drive) {
     ++m_counters.tape_blocks_read;
     const std::uint32_t length = read_count - read.csw.count;
     const Bytes vol1 = read.ok() ? tape_block(length) : Bytes{};
-    if (!read.ok() || dev::label_id(vol1) != "VOL1") {
+    if (!read.ok() || emu::label_id(vol1) != "VOL1") {
         throw emu::InputError(
             where + ": no VOL1 label at the load point (" +
             (read.ok() ? std::to_string(length) + "-byte block" : read.describe()) +
             "): the tape must be initialised with standard labels");
     }
-    return dev::parse_vol1(vol1).volser;
+    return emu::parse_vol1(vol1).volser;
 }
 
 std::uint16_t Libraries::append_position(int drive, const std::string& volser) {
@@ -103,11 +104,11 @@ std::uint16_t Libraries::append_position(int drive, const std::string& volser) {
                                   ": " + read.describe());
         }
         const Bytes block = tape_block(read_count - read.csw.count);
-        if (dev::label_id(block) != "HDR1") {
+        if (emu::label_id(block) != "HDR1") {
             throw emu::InputError(where + ": the block where file " + std::to_string(file) +
                                   " begins is not a HDR1 label");
         }
-        if (dev::is_dummy_hdr1(block)) {
+        if (emu::is_dummy_hdr1(block)) {
             back_one();
             return file;
         }
@@ -144,17 +145,18 @@ void Libraries::write_tape_file(int drive, const std::string& volser, std::uint1
             throw emu::InputError(where + ": writing a tape mark: " + r.describe());
         }
     };
-    const emu::dasd::DasdDate today = emu::dasd::date_after(
-        emu::dasd::installation_epoch, m_installation.supervisor().now() / (86'400 * emu::ns_per_s));
-    dev::DataSetLabel1 label1{.id = "HDR1",
-                              .dataset_id = dev::dataset_id_of(dsname),
+    const emu::dasd::DasdDate today =
+        emu::dasd::date_after(emu::dasd::installation_epoch,
+                              m_installation.supervisor().now() / (86'400 * emu::ns_per_s));
+    emu::DataSetLabel1 label1{.id = "HDR1",
+                              .dataset_id = emu::dataset_id_of(dsname),
                               .volser = volser,
                               .dataset_sequence = file,
-                              .created = dev::TapeDate{today.year, today.day}};
-    const dev::DataSetLabel2 label2{.id = "HDR2", .recfm = 'U', .blksize = block_bytes};
+                              .created = emu::TapeDate{today.year, today.day}};
+    const emu::DataSetLabel2 label2{.id = "HDR2", .recfm = 'U', .blksize = block_bytes};
     std::uint32_t blocks = 0;
-    write(dev::build_label1(label1));
-    write(dev::build_label2(label2));
+    write(emu::build_label1(label1));
+    write(emu::build_label2(label2));
     mark();
     for (std::size_t at = 0; at < data.size(); at += block_bytes) {
         write(std::span(data).subspan(at, std::min<std::size_t>(block_bytes, data.size() - at)));
@@ -163,10 +165,10 @@ void Libraries::write_tape_file(int drive, const std::string& volser, std::uint1
     mark();
     label1.id = "EOF1";
     label1.block_count = blocks;
-    dev::DataSetLabel2 trailer2 = label2;
+    emu::DataSetLabel2 trailer2 = label2;
     trailer2.id = "EOF2";
-    write(dev::build_label1(label1));
-    write(dev::build_label2(trailer2));
+    write(emu::build_label1(label1));
+    write(emu::build_label2(trailer2));
     mark();
     mark();
 }
@@ -191,8 +193,8 @@ Bytes Libraries::read_tape_file(int drive, const std::string& volser, std::uint1
     const emu::IoResult hdr = tape_command(drive, op(TapeCommand::read), read_count, sli);
     ++m_counters.tape_blocks_read;
     const Bytes label = hdr.ok() ? tape_block(read_count - hdr.csw.count) : Bytes{};
-    if (!hdr.ok() || dev::label_id(label) != "HDR1" || dev::is_dummy_hdr1(label) ||
-        dev::parse_label1(label).dataset_id != dev::dataset_id_of(dsname)) {
+    if (!hdr.ok() || emu::label_id(label) != "HDR1" || emu::is_dummy_hdr1(label) ||
+        emu::parse_label1(label).dataset_id != emu::dataset_id_of(dsname)) {
         throw emu::InputError(where + ": not the HDR1 of " + dsname);
     }
     skip_file(); // HDR2 and the tape mark

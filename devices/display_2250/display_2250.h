@@ -9,6 +9,7 @@
 #pragma once
 
 #include "devices/common/device_timer.h"
+#include "devices/display_2250/display_2250_instrument.h"
 #include "devices/display_2250/display_2250_orders.h"
 #include "devices/display_2250/display_2250_types.h"
 #include "emulator/channel/io_device.h"
@@ -44,7 +45,7 @@ struct Display2250Config {
     RegenerationTiming timing{};
 };
 
-class Display2250 final : public emu::IoDevice {
+class Display2250 final : public emu::IoDevice, public Display2250Instrument {
 public:
     // Channel command codes (GAM IGG019OA's table, used for the Model 1; gsp-2250.md 3.1).
     enum class Command : std::uint8_t {
@@ -91,14 +92,14 @@ public:
     explicit Display2250(Display2250Config config = {});
 
     // Host side: the picture.
-    const Regeneration& last_regeneration() const { return m_last; }
-    std::uint64_t regenerations() const { return m_regenerations; }
+    const Regeneration& last_regeneration() const override { return m_last; }
+    std::uint64_t regenerations() const override { return m_regenerations; }
     // Keeps up to capacity finished regenerations for a front end to drain (0, the default,
     // keeps none); the oldest is dropped when full.
     void keep_regenerations(std::size_t capacity);
     std::optional<Regeneration> take_regeneration();
     std::uint64_t regenerations_dropped() const { return m_dropped; }
-    bool regenerating() const { return m_regenerating; }
+    bool regenerating() const override { return m_regenerating; }
 
     // Host side: the buffer and registers, for tools and tests.
     std::span<const std::uint8_t> buffer() const { return m_buffer; }
@@ -106,7 +107,7 @@ public:
     std::uint16_t beam_x() const { return m_state.x; }
     std::uint16_t beam_y() const { return m_state.y; }
     const std::array<std::uint8_t, 4>& sense_bytes() const { return m_sense; }
-    const Display2250Config& config() const { return m_config; }
+    const Display2250Config& config() const override { return m_config; }
 
     // Host side: the light pen. Pointing takes effect from the next regeneration: the first
     // detectable stroke drawn within the aperture then detects.

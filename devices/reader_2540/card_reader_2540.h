@@ -9,6 +9,7 @@
 
 #include "devices/common/device_timer.h"
 #include "emulator/channel/io_device.h"
+#include "emulator/text/card_image.h"
 
 #include <array>
 #include <cstdint>
@@ -19,7 +20,7 @@
 namespace dev {
 
 // One card image in EBCDIC, column 1 first.
-using CardImage = std::array<std::uint8_t, 80>;
+using CardImage = emu::CardImage;
 
 // Converts a host text deck to card images: one card a line (UTF-8, LF or CRLF line ends; a
 // line shorter than 80 columns is padded with blanks; a final line end adds no card). Throws

@@ -1,2 +1,2 @@
-add_library(m44_channel STATIC channel.cpp unit_status.cpp)
-target_link_libraries(m44_channel PUBLIC m44_core m44_storage)
+# The Model 44's multiplexor channels: CCW, CAW, CSW, chaining; the Subchannel/IoDevice boundary.
+m44_library(m44_channel SOURCES channel.cpp unit_status.cpp DEPENDS m44_core m44_storage)

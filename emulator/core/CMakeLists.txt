@@ -1,3 +1,2 @@
-add_library(m44_core STATIC scheduler.cpp state_archive.cpp host_file.cpp)
-target_include_directories(m44_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_features(m44_core PUBLIC cxx_std_20)
+# The clock (integer nanoseconds), the scheduler and event loop, snapshots, host errors and files.
+m44_library(m44_core SOURCES scheduler.cpp state_archive.cpp host_file.cpp)

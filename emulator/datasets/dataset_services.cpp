@@ -16,7 +16,7 @@ constexpr std::uint32_t heads = 20;
 emu::dasd::DasdDate DatasetServices::today() const {
     // The machine's calendar: emulated days since the installation's epoch.
     return emu::dasd::date_after(emu::dasd::installation_epoch,
-                            m_installation.supervisor().now() / (86'400 * ns_per_s));
+                                 m_units.supervisor().now() / (86'400 * ns_per_s));
 }
 
 emu::dasd::Volume& DatasetServices::dated(Mounted& mounted) {
@@ -32,9 +32,8 @@ void DatasetServices::mount(int drive) {
     }
     auto mounted = std::make_unique<Mounted>();
     mounted->drive = drive;
-    mounted->store = std::make_unique<ChannelVolumeStore>(m_installation.supervisor(),
-                                                          m_installation.disk_address(drive),
-                                                          m_installation.disk(drive));
+    mounted->store = std::make_unique<ChannelVolumeStore>(
+        m_units.supervisor(), m_units.disk_address(drive), m_units.disk(drive));
     mounted->volume = std::make_unique<emu::dasd::Volume>(*mounted->store);
     m_mounted.push_back(std::move(mounted));
 }
@@ -67,15 +66,15 @@ DatasetServices::find(const std::string& dsname) {
 }
 
 emu::dasd::DatasetInfo DatasetServices::allocate(int drive, const std::string& dsname,
-                                            const emu::dasd::DatasetAttributes& attributes,
-                                            const emu::dasd::SpaceRequest& space) {
+                                                 const emu::dasd::DatasetAttributes& attributes,
+                                                 const emu::dasd::SpaceRequest& space) {
     return dated(volume_of(drive)).allocate(dsname, attributes, space);
 }
 
 emu::dasd::DatasetInfo DatasetServices::put(int drive, const std::string& dsname,
-                                       const emu::dasd::DatasetAttributes& attributes,
-                                       const emu::dasd::SpaceRequest& space,
-                                       const std::vector<emu::dasd::Bytes>& blocks) {
+                                            const emu::dasd::DatasetAttributes& attributes,
+                                            const emu::dasd::SpaceRequest& space,
+                                            const std::vector<emu::dasd::Bytes>& blocks) {
     return dated(volume_of(drive)).put_sequential(dsname, attributes, space, blocks);
 }
 
@@ -98,7 +97,8 @@ void DatasetServices::remove(const std::string& dsname) {
 DatasetHandle DatasetServices::open(const std::string& dsname) {
     auto [on, info] = find(dsname);
     const auto fixed = static_cast<std::uint8_t>(info.f1.recfm & 0xC0);
-    if (info.f1.dsorg != emu::dasd::dsorg_ps || fixed != emu::dasd::recfm_f || info.f1.blksize == 0) {
+    if (info.f1.dsorg != emu::dasd::dsorg_ps || fixed != emu::dasd::recfm_f ||
+        info.f1.blksize == 0) {
         throw InputError("dataset " + dsname +
                          ": block access is built for fixed-block (RECFM F or FB) sequential "
                          "datasets; read this one whole");
@@ -276,7 +276,7 @@ std::uint32_t DatasetServices::append_blocks(DatasetHandle handle,
     const auto balance = static_cast<std::uint16_t>(
         used >= dev::Capacity2314::track_bytes ? 0 : dev::Capacity2314::track_bytes - used);
     const emu::dasd::Ttr lstar{static_cast<std::uint16_t>(last_track),
-                          static_cast<std::uint8_t>(on_last_track)};
+                               static_cast<std::uint8_t>(on_last_track)};
     open.on->volume->set_end_of_data(open.info.dscb, open.dsname, lstar, balance);
     for (Open& other : m_open) {
         if (other.dsname == open.dsname) {

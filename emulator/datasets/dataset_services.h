@@ -10,7 +10,7 @@
 
 #include "emulator/dasd/volume.h"
 #include "emulator/datasets/channel_volume_store.h"
-#include "emulator/machine/installation.h"
+#include "emulator/datasets/dasd_units.h"
 
 #include <cstdint>
 #include <memory>
@@ -26,7 +26,7 @@ struct DatasetHandle {
 
 class DatasetServices {
 public:
-    explicit DatasetServices(Installation& installation) : m_installation(installation) {}
+    explicit DatasetServices(DasdUnits& units) : m_units(units) {}
 
     // Makes the pack on 2314 drive n available (its VOL1 and VTOC are read through the
     // channel). Throws ConfigError when no pack is mounted, InputError when it holds no volume.
@@ -35,12 +35,13 @@ public:
 
     // A new dataset on the volume of drive n; see emu::dasd::Volume::allocate.
     emu::dasd::DatasetInfo allocate(int drive, const std::string& dsname,
-                               const emu::dasd::DatasetAttributes& attributes,
-                               const emu::dasd::SpaceRequest& space);
+                                    const emu::dasd::DatasetAttributes& attributes,
+                                    const emu::dasd::SpaceRequest& space);
     // A whole sequential dataset at once (all or nothing); see emu::dasd::Volume::put_sequential.
     emu::dasd::DatasetInfo put(int drive, const std::string& dsname,
-                          const emu::dasd::DatasetAttributes& attributes,
-                          const emu::dasd::SpaceRequest& space, const std::vector<emu::dasd::Bytes>& blocks);
+                               const emu::dasd::DatasetAttributes& attributes,
+                               const emu::dasd::SpaceRequest& space,
+                               const std::vector<emu::dasd::Bytes>& blocks);
     std::vector<emu::dasd::Bytes> read_all(const std::string& dsname);
     emu::dasd::DatasetInfo extend(const std::string& dsname, std::uint32_t tracks = 0);
     // Refused (InputError) while the dataset is open.
@@ -106,7 +107,7 @@ private:
     std::tuple<std::uint16_t, std::uint16_t, std::uint8_t> where(const Open& open,
                                                                  std::uint32_t block) const;
 
-    Installation& m_installation;
+    DasdUnits& m_units;
     std::vector<std::unique_ptr<Mounted>> m_mounted;
     std::vector<Open> m_open;
     std::uint32_t m_next_handle = 1;

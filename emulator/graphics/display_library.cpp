@@ -83,9 +83,13 @@ BufferOverflow::BufferOverflow(std::uint32_t bytes_needed, std::uint32_t capacit
                     " BYTES; ITS BUFFER HOLDS " + std::to_string(capacity)),
       m_needed(bytes_needed), m_capacity(capacity) {}
 
+bool ptext_drawable(std::uint8_t ebcdic) {
+    return ebcdic == dev::Font2250::space_code || dev::Font2250::drawable(ebcdic);
+}
+
 DisplayLibrary::DisplayLibrary(Supervisor& supervisor, DeviceAddress display,
-                               const dev::Display2250& device)
-    : m_supervisor(supervisor), m_display(display), m_device(device) {}
+                               const dev::Display2250Instrument& instrument)
+    : m_supervisor(supervisor), m_display(display), m_instrument(instrument) {}
 
 void DisplayLibrary::require_open(std::string_view call) const {
     if (!m_open) {
@@ -316,7 +320,7 @@ void DisplayLibrary::text(double x, double y, std::string_view latin1) {
     }
     for (std::size_t i = 0; i < latin1.size(); ++i) {
         const std::uint8_t code = ascii_to_ebcdic(latin1[i]);
-        if (code != dev::Font2250::space_code && !dev::Font2250::drawable(code)) {
+        if (!ptext_drawable(code)) {
             throw GraphicsError("PTEXT '" + std::string(latin1) + "': character " +
                                 std::to_string(i + 1) + " (EBCDIC " + hex(code, 2) +
                                 ") is not in the 2250's character set");
@@ -387,7 +391,7 @@ Ticks DisplayLibrary::execute() {
     }
     ++m_counters.loads;
     m_counters.bytes_loaded += m_stored_bytes;
-    m_regenerations_at_load = m_device.regenerations();
+    m_regenerations_at_load = m_instrument.regenerations();
     return result.elapsed_ns();
 }
 
@@ -406,17 +410,17 @@ Ticks DisplayLibrary::execute_list(std::uint32_t address, std::uint32_t bytes) {
 }
 
 RegenerationFigures DisplayLibrary::measure() {
-    const dev::Display2250Config& config = m_device.config();
+    const dev::Display2250Config& config = m_instrument.config();
     const Ticks limit = m_supervisor.now() + 2 * (config.pass_limit_ns + config.timer_period_ns);
     EventLoop& loop = m_supervisor.loop();
     // The second pass: the first begins with the beam where the previous list left it, every
     // later one where this list leaves it, so the second is the one that repeats.
-    while (m_device.regenerations() < m_regenerations_at_load + 2) {
-        if (!m_device.regenerating() || loop.now() > limit || !loop.run_next()) {
+    while (m_instrument.regenerations() < m_regenerations_at_load + 2) {
+        if (!m_instrument.regenerating() || loop.now() > limit || !loop.run_next()) {
             throw GraphicsError("MEASURE: the 2250 finished no regeneration of the loaded list");
         }
     }
-    const dev::RegenerationReport& r = m_device.last_regeneration().report;
+    const dev::RegenerationReport& r = m_instrument.last_regeneration().report;
     return RegenerationFigures{.regeneration_ns = r.regeneration_ns,
                                .refresh_period_ns = r.refresh_period_ns,
                                .refresh_millihertz = r.refresh_millihertz,

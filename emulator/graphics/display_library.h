@@ -168,14 +168,20 @@ public:
     using GraphicsError::GraphicsError;
 };
 
+// Whether PTEXT can show this EBCDIC character: a space, or one the 2250's character
+// generator draws (the basic set, docs/display-2250.md).
+bool ptext_drawable(std::uint8_t ebcdic);
+
 class DisplayLibrary {
 public:
-    // The 2250 at display (260 in the installation); device is read only for its buffer size
-    // and, as an observer with a stopwatch would, for the regeneration figures.
-    DisplayLibrary(Supervisor& supervisor, DeviceAddress display, const dev::Display2250& device);
+    // The 2250 at display (260 in the installation). The program drives it only by channel
+    // program; the instrument on the unit gives the buffer size (the SYSGEN figure GAM reads)
+    // and, as an observer with a stopwatch would, the regeneration figures of measure().
+    DisplayLibrary(Supervisor& supervisor, DeviceAddress display,
+                   const dev::Display2250Instrument& instrument);
 
     // The 2250's buffer (8,192 or 4,096 bytes): no list may be longer.
-    std::uint32_t buffer_limit() const { return m_device.config().buffer_bytes; }
+    std::uint32_t buffer_limit() const { return m_instrument.config().buffer_bytes; }
 
     // INGDS: a graphic data set in core at address (even), at most capacity bytes (and at most
     // buffer_limit()). It starts with the timer order; the viewport is the picture area and the
@@ -230,7 +236,7 @@ private:
 
     Supervisor& m_supervisor;
     DeviceAddress m_display;
-    const dev::Display2250& m_device;
+    const dev::Display2250Instrument& m_instrument;
     std::uint32_t m_ccw = 0;
 
     bool m_open = false;

@@ -1,2 +1,2 @@
-add_library(m44_jobs STATIC list_job.cpp)
-target_link_libraries(m44_jobs PUBLIC m44_machine)
+# The list job (`m44 list`): the installation's first demonstration.
+m44_library(m44_jobs SOURCES list_job.cpp DEPENDS m44_machine)

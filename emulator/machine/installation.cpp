@@ -296,4 +296,12 @@ std::string Installation::describe() const {
     return out;
 }
 
+void Installation::operator_loads_reader(std::span<const CardImage> deck) {
+    m_reader->load_cards(std::vector<CardImage>(deck.begin(), deck.end()));
+}
+
+std::uint64_t Installation::printer_lines_printed() const {
+    return m_printer->lines_printed();
+}
+
 } // namespace emu

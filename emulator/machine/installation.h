@@ -13,7 +13,9 @@
 #include "emulator/channel/channel.h"
 #include "emulator/core/scheduler.h"
 #include "emulator/cpu/cost_model.h"
+#include "emulator/datasets/dasd_units.h"
 #include "emulator/machine/card_segment_library.h"
+#include "emulator/services/system_services.h"
 #include "emulator/storage/core_storage.h"
 #include "emulator/supervisor/overlay_supervisor.h"
 #include "emulator/supervisor/supervisor.h"
@@ -25,18 +27,6 @@
 #include <vector>
 
 namespace emu {
-
-// Where each device is attached: channel number in the high byte, unit in the low byte.
-struct DeviceAddresses {
-    DeviceAddress console{0x009};
-    DeviceAddress reader{0x00C};
-    DeviceAddress printer{0x00E};
-    // The 2314 facility's drives take consecutive units from here; the tape drives likewise.
-    DeviceAddress first_disk{0x130};
-    DeviceAddress first_tape{0x280};
-    DeviceAddress display{0x260};
-    DeviceAddress plotter{0x270};
-};
 
 // The host side of the unit-record devices: where the printer's paper and the console's
 // typewriter output go, and where the operator's replies come from.
@@ -66,7 +56,7 @@ struct InstallationConfig {
     std::vector<std::string> validate() const;
 };
 
-class Installation {
+class Installation final : public SystemServices, public DasdUnits {
 public:
     // Throws ConfigError listing every problem validate() finds.
     Installation(const InstallationConfig& config, const HostBindings& host);
@@ -75,10 +65,11 @@ public:
     Installation& operator=(const Installation&) = delete;
 
     const InstallationConfig& config() const { return m_config; }
-    CoreStorage& storage() { return m_storage; }
+    CoreStorage& storage() override { return m_storage; }
     EventLoop& loop() { return m_loop; }
-    Supervisor& supervisor() { return *m_supervisor; }
-    OverlaySupervisor& overlays() { return *m_overlays; }
+    Supervisor& supervisor() override { return *m_supervisor; }
+    OverlaySupervisor& overlays() override { return *m_overlays; }
+    const DeviceAddresses& addresses() const override { return m_config.addresses; }
     const Model44CostModel& cost_model() const { return m_cost_model; }
 
     Channel& channel(int number);
@@ -88,12 +79,17 @@ public:
     dev::Printer1403& printer() { return *m_printer; }
     dev::Console1052& console() { return *m_console; }
     // Drive n of the 2314 facility, tape drive n; throws ConfigError for one not installed.
-    dev::Disk2314& disk(int n);
+    dev::Disk2314& disk(int n) override;
     dev::Tape2400& tape(int n);
     dev::Display2250& display() { return *m_display; }
     dev::CalComp835& plotter() { return *m_plotter; }
-    DeviceAddress disk_address(int n) const;
-    DeviceAddress tape_address(int n) const;
+    DeviceAddress disk_address(int n) const override;
+    DeviceAddress tape_address(int n) const override;
+
+    // The machine room (SystemServices): the operator at the reader, the meters.
+    void operator_loads_reader(std::span<const CardImage> deck) override;
+    std::uint64_t printer_lines_printed() const override;
+    const dev::Display2250Instrument& display_instrument() const override { return *m_display; }
 
     // Checks the wiring as built: each device answers at its address, data rates fit the
     // channels, and the machine state saves, loads and saves again to the same bytes.

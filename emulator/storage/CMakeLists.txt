@@ -1,2 +1,2 @@
-add_library(m44_storage STATIC core_storage.cpp)
-target_link_libraries(m44_storage PUBLIC m44_core)
+# Main storage: 32K-256K bytes, big-endian, alignment, protection keys (A22-6821).
+m44_library(m44_storage SOURCES core_storage.cpp DEPENDS m44_core)

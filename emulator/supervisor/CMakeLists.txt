@@ -1,3 +1,4 @@
-add_library(m44_supervisor STATIC supervisor.cpp channel_program.cpp overlay_supervisor.cpp
-            core_map.cpp)
-target_link_libraries(m44_supervisor PUBLIC m44_channel m44_cpu m44_text)
+# The resident control program: I/O requests, interruptions, the timer, overlays, the core map.
+m44_library(m44_supervisor
+  SOURCES supervisor.cpp channel_program.cpp overlay_supervisor.cpp core_map.cpp
+  DEPENDS m44_channel m44_cpu m44_text)

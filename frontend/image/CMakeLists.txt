@@ -10,7 +10,5 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(M44_OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
 
-add_library(m44_image STATIC image_file.cpp)
-target_include_directories(m44_image PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_features(m44_image PUBLIC cxx_std_20)
-target_link_libraries(m44_image PUBLIC m44_raster PRIVATE PkgConfig::M44_OIIO)
+m44_library(m44_image SOURCES image_file.cpp DEPENDS m44_raster
+  PRIVATE_DEPENDS PkgConfig::M44_OIIO)

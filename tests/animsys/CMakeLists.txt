@@ -35,9 +35,9 @@ add_executable(animsys_tests
   sequence_more_test.cpp
 )
 target_link_libraries(animsys_tests PRIVATE m44_animsys m44_jobs m44_tapes GTest::gtest_main)
-gtest_discover_tests(animsys_tests PROPERTIES LABELS animsys)
+gtest_discover_tests(animsys_tests PROPERTIES LABELS animsys DISCOVERY_TIMEOUT 120)
 
 # `m44 lib` (frontend/cmd_lib*): the librarian's lists and dumps, called as functions.
 add_executable(lib_cli_tests cmd_lib_test.cpp core_map_view_test.cpp)
 target_link_libraries(lib_cli_tests PRIVATE m44_cli_lib m44_jobs GTest::gtest_main)
-gtest_discover_tests(lib_cli_tests PROPERTIES LABELS animsys)
+gtest_discover_tests(lib_cli_tests PROPERTIES LABELS animsys DISCOVERY_TIMEOUT 120)

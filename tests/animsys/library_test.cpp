@@ -6,9 +6,9 @@
 // dasdls and dasdseq see them. Every byte reaches the pack by channel program.
 #include "animsys/core/array_area.h"
 #include "animsys/library/libraries.h"
-#include "devices/tape_2400/tape_labels.h"
 #include "emulator/dasd/image_volume_store.h"
 #include "emulator/dasd/pack_checker.h"
+#include "emulator/tape_labels/tape_labels.h"
 #include "tests/support/host_tools.h"
 #include "tests/support/pack_tools.h"
 #include "tests/support/test_installation.h"
@@ -447,8 +447,8 @@ TEST_F(LibraryTest, AnItemGoesToTapeAndComesBack_RS7) {
     const std::filesystem::path reel = dir / "anim03.aws";
     {
         // The operator's IEHINITT (`m44 tape init`): VOL1, a dummy HDR1, a tape mark.
-        const dev::LabelRecord vol1 = dev::build_vol1(dev::Vol1Label{.volser = "ANIM03"});
-        const dev::LabelRecord hdr1 = dev::build_dummy_hdr1();
+        const emu::LabelRecord vol1 = emu::build_vol1(emu::Vol1Label{.volser = "ANIM03"});
+        const emu::LabelRecord hdr1 = emu::build_dummy_hdr1();
         const std::vector<dev::AwsRecord> records{{.data = {vol1.begin(), vol1.end()}},
                                                   {.data = {hdr1.begin(), hdr1.end()}},
                                                   {.data = {}, .tape_mark = true}};
@@ -484,7 +484,7 @@ TEST_F(LibraryTest, AnItemGoesToTapeAndComesBack_RS7) {
     // The reel, read offline as `m44 tape ls` reads it: two labelled files.
     t.machine->tape(0).unmount();
     dev::AwsTape tape = dev::AwsTape::open(reel, dev::AwsTape::Access::read_only);
-    const dev::TapeDirectory directory = dev::read_directory(tape);
+    const emu::TapeDirectory directory = emu::read_directory(tape);
     ASSERT_TRUE(directory.labelled());
     EXPECT_EQ(directory.vol1->volser, "ANIM03");
     ASSERT_EQ(directory.files.size(), 2u);

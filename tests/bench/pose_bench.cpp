@@ -8,6 +8,7 @@
 #include "animsys/library/libraries.h"
 #include "animsys/picture/pose.h"
 #include "emulator/dasd/image_volume_store.h"
+#include "emulator/machine/installation.h"
 #include "tapes/embedded_decks.h"
 #include "tests/support/pack_tools.h"
 

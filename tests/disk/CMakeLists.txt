@@ -13,7 +13,7 @@ add_executable(disk_tests
   hercules_interop_test.cpp
   hercules_ipl_test.cpp)
 target_link_libraries(disk_tests PRIVATE m44_disk_2314 m44_text GTest::gtest_main)
-gtest_discover_tests(disk_tests PROPERTIES LABELS disk DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(disk_tests PROPERTIES LABELS disk DISCOVERY_TIMEOUT 120)
 
 if(NOT TARGET benchmark::benchmark_main)
   find_package(benchmark CONFIG REQUIRED)

@@ -9,7 +9,7 @@ add_executable(display_tests
   display_2250_orders_test.cpp
   display_2250_channel_test.cpp)
 target_link_libraries(display_tests PRIVATE m44_display_2250 GTest::gtest_main)
-gtest_discover_tests(display_tests PROPERTIES LABELS display DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(display_tests PROPERTIES LABELS display DISCOVERY_TIMEOUT 120)
 
 find_package(benchmark CONFIG REQUIRED)
 add_executable(display_bench display_2250_bench.cpp)

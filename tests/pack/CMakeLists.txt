@@ -14,7 +14,7 @@ add_executable(pack_tests
   cmd_pack_test.cpp
   hercules_pack_test.cpp)
 target_link_libraries(pack_tests PRIVATE m44_dasd m44_cli GTest::gtest_main)
-gtest_discover_tests(pack_tests PROPERTIES LABELS pack DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(pack_tests PROPERTIES LABELS pack DISCOVERY_TIMEOUT 120)
 
 # Dataset bytes per host second for put and get; built, not registered as a test.
 find_package(benchmark CONFIG REQUIRED)

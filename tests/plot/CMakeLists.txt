@@ -11,7 +11,7 @@ target_include_directories(plot_tests PRIVATE ${_m44_root})
 target_compile_definitions(plot_tests PRIVATE M44_PLOT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(plot_tests PRIVATE m44_plotting m44_film m44_machine m44_cli_plot
   GTest::gtest_main)
-gtest_discover_tests(plot_tests PROPERTIES LABELS plot DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(plot_tests PROPERTIES LABELS plot DISCOVERY_TIMEOUT 120)
 
 find_package(benchmark CONFIG REQUIRED)
 add_executable(plot_bench plot_bench.cpp)

@@ -6,11 +6,11 @@ include(GoogleTest)
 
 add_executable(raster_tests raster_test.cpp keyboard_test.cpp core_map_draw_test.cpp)
 target_link_libraries(raster_tests PRIVATE m44_raster GTest::gtest_main)
-gtest_discover_tests(raster_tests PROPERTIES LABELS raster DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(raster_tests PROPERTIES LABELS raster DISCOVERY_TIMEOUT 120)
 
 add_executable(image_tests image_test.cpp)
 target_link_libraries(image_tests PRIVATE m44_image GTest::gtest_main)
-gtest_discover_tests(image_tests PROPERTIES LABELS raster DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(image_tests PROPERTIES LABELS raster DISCOVERY_TIMEOUT 120)
 
 add_executable(window_test window_test.cpp)
 target_link_libraries(window_test PRIVATE m44_window)

@@ -12,8 +12,8 @@ add_executable(tape_tests
   cmd_tape_test.cpp
   hercules_interop_test.cpp)
 # m44_cli brings `m44 tape`, so its C++ runs under test with arguments.
-target_link_libraries(tape_tests PRIVATE m44_tape_2400 m44_cli GTest::gtest_main)
-gtest_discover_tests(tape_tests PROPERTIES LABELS tape DISCOVERY_TIMEOUT 60)
+target_link_libraries(tape_tests PRIVATE m44_tape_labels m44_cli GTest::gtest_main)
+gtest_discover_tests(tape_tests PROPERTIES LABELS tape DISCOVERY_TIMEOUT 120)
 
 # Dataset bytes per host second through channel programs; built, not registered as a test.
 find_package(benchmark CONFIG REQUIRED)

@@ -1,7 +1,7 @@
 // `m44 tape init/ls/put/get`, called as the command line calls it (emu::cli::tape_command with
 // its arguments): the labelled layout it writes, the listing, extraction of F, FB, V and U data
 // sets, and bad arguments and bad input refused with the tape left as it was.
-#include "devices/tape_2400/tape_labels.h"
+#include "emulator/tape_labels/tape_labels.h"
 #include "frontend/cmd_tape.h"
 #include "tests/tape/tape_test_support.h"
 
@@ -11,6 +11,9 @@
 
 namespace dev {
 namespace {
+
+using emu::is_dummy_hdr1;
+using emu::parse_vol1;
 
 using test::pattern;
 using test::read_file;

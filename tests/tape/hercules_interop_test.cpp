@@ -3,8 +3,8 @@
 // list a tape `m44 tape` wrote (their output text is compared, not their exit codes, which are
 // unreliable), hetget extracts the same bytes, hetupd converts it to HET and back unchanged, and
 // we read tapes made by hetinit and hetupd. The tools must be on PATH: a missing one fails.
-#include "devices/tape_2400/tape_labels.h"
 #include "emulator/core/error.h"
+#include "emulator/tape_labels/tape_labels.h"
 #include "frontend/cmd_tape.h"
 #include "tests/support/host_tools.h"
 #include "tests/tape/tape_test_support.h"
@@ -18,6 +18,10 @@
 
 namespace dev {
 namespace {
+
+using emu::parse_vol1;
+using emu::read_directory;
+using emu::TapeDirectory;
 
 using test::pattern;
 using test::read_file;

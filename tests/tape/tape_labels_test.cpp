@@ -1,7 +1,7 @@
 // IBM standard tape labels (VOL1, HDR1/EOF1, HDR2/EOF2 in EBCDIC, 80 bytes) field by field,
 // and the OS/360 labelled layout read back as a directory, with the bad cases refused.
-#include "devices/tape_2400/tape_labels.h"
 #include "emulator/core/error.h"
+#include "emulator/tape_labels/tape_labels.h"
 #include "emulator/text/ebcdic.h"
 #include "tests/tape/tape_test_support.h"
 
@@ -11,6 +11,25 @@
 
 namespace dev {
 namespace {
+
+using emu::append_labelled_file;
+using emu::build_dummy_hdr1;
+using emu::build_label1;
+using emu::build_label2;
+using emu::build_vol1;
+using emu::check_dsname;
+using emu::check_volser;
+using emu::dataset_id_of;
+using emu::DataSetLabel1;
+using emu::DataSetLabel2;
+using emu::is_dummy_hdr1;
+using emu::LabelRecord;
+using emu::parse_label1;
+using emu::parse_label2;
+using emu::parse_vol1;
+using emu::read_directory;
+using emu::TapeDirectory;
+using emu::Vol1Label;
 
 using test::block;
 using test::pattern;

@@ -16,7 +16,7 @@
 #include <string_view>
 #include <vector>
 
-namespace dev {
+namespace emu {
 
 inline constexpr std::size_t label_bytes = 80;
 using LabelRecord = std::array<std::uint8_t, label_bytes>;
@@ -120,13 +120,13 @@ struct TapeDirectory {
 // emu::InputError naming the block that breaks the labelled layout (a HDR1 not followed by a
 // tape mark, an EOF1 whose block count disagrees with the blocks, ...). A last data set that
 // the end of the tape cuts short is not an error: it is reported in `incomplete`.
-TapeDirectory read_directory(AwsTape& tape);
+TapeDirectory read_directory(dev::AwsTape& tape);
 
 // Appends a labelled data set at directory.append_position: HDR1 HDR2 TM blocks TM EOF1 EOF2 TM
 // TM. The HDR1/HDR2 given are written as they are (with id HDR1/HDR2); EOF1/EOF2 repeat them
 // with the block count. The blocks are durable when this returns (the final tape mark syncs).
-void append_labelled_file(AwsTape& tape, const TapeDirectory& directory, const DataSetLabel1& hdr1,
-                          const DataSetLabel2& hdr2,
+void append_labelled_file(dev::AwsTape& tape, const TapeDirectory& directory,
+                          const DataSetLabel1& hdr1, const DataSetLabel2& hdr2,
                           std::span<const std::vector<std::uint8_t>> blocks);
 
-} // namespace dev
+} // namespace emu

@@ -1,6 +1,6 @@
 // IBM standard tape labels (IBM OS Tape Labels GC28-6680; Hercules sllib.h) and the labelled and
 // unlabelled layouts of a 2400-series volume; see tape_labels.h.
-#include "devices/tape_2400/tape_labels.h"
+#include "emulator/tape_labels/tape_labels.h"
 
 #include "emulator/core/error.h"
 #include "emulator/text/ebcdic.h"
@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cctype>
 
-namespace dev {
+namespace emu {
 
 namespace {
 
@@ -26,9 +26,8 @@ bool name_character(char c) {
 void put_text(LabelRecord& record, std::string_view label, std::string_view field,
               std::size_t offset, std::size_t width, std::string_view text) {
     if (text.size() > width) {
-        throw emu::InputError(std::string(label) + " " + std::string(field) + " '" +
-                              std::string(text) + "' is longer than " + std::to_string(width) +
-                              " characters");
+        throw InputError(std::string(label) + " " + std::string(field) + " '" + std::string(text) +
+                         "' is longer than " + std::to_string(width) + " characters");
     }
     for (std::size_t i = 0; i < width; ++i) {
         record[offset + i] = i < text.size() ? emu::ascii_to_ebcdic(text[i]) : ebcdic_blank;
@@ -39,8 +38,8 @@ void put_number(LabelRecord& record, std::string_view label, std::string_view fi
                 std::size_t offset, std::size_t width, std::uint64_t value) {
     std::string digits = std::to_string(value);
     if (digits.size() > width) {
-        throw emu::InputError(std::string(label) + " " + std::string(field) + " " + digits +
-                              " does not fit in " + std::to_string(width) + " digits");
+        throw InputError(std::string(label) + " " + std::string(field) + " " + digits +
+                         " does not fit in " + std::to_string(width) + " digits");
     }
     digits.insert(0, width - digits.size(), '0');
     put_text(record, label, field, offset, width, digits);
@@ -68,10 +67,9 @@ std::uint64_t get_number(std::span<const std::uint8_t> block, std::string_view l
     std::uint64_t value = 0;
     for (const char c : text) {
         if (c < '0' || c > '9') {
-            throw emu::InputError(std::string(label) + " " + std::string(field) + " (bytes " +
-                                  std::to_string(offset) + "-" +
-                                  std::to_string(offset + width - 1) + ") is '" + text +
-                                  "', not a number");
+            throw InputError(std::string(label) + " " + std::string(field) + " (bytes " +
+                             std::to_string(offset) + "-" + std::to_string(offset + width - 1) +
+                             ") is '" + text + "', not a number");
         }
         value = value * 10 + static_cast<std::uint64_t>(c - '0');
     }
@@ -85,9 +83,9 @@ void put_date(LabelRecord& record, std::string_view label, std::string_view fiel
         return;
     }
     if (date.year < 1900 || date.year > 2099 || date.day < 1 || date.day > 366) {
-        throw emu::InputError(std::string(label) + " " + std::string(field) + " " +
-                              std::to_string(date.year) + "." + std::to_string(date.day) +
-                              " is no label date (1900-2099, day 1-366)");
+        throw InputError(std::string(label) + " " + std::string(field) + " " +
+                         std::to_string(date.year) + "." + std::to_string(date.day) +
+                         " is no label date (1900-2099, day 1-366)");
     }
     put_text(record, label, field, offset, 1, date.year < 2000 ? " " : "0");
     put_number(record, label, field, offset + 1, 2, static_cast<std::uint64_t>(date.year % 100));
@@ -98,8 +96,8 @@ TapeDate get_date(std::span<const std::uint8_t> block, std::string_view label,
                   std::string_view field, std::size_t offset) {
     const char century = emu::ebcdic_to_ascii(block[offset]);
     if (century != ' ' && century != '0' && century != '1') {
-        throw emu::InputError(std::string(label) + " " + std::string(field) + " '" +
-                              get_raw(block, offset, 6) + "' has no century digit");
+        throw InputError(std::string(label) + " " + std::string(field) + " '" +
+                         get_raw(block, offset, 6) + "' has no century digit");
     }
     const auto yy = static_cast<int>(get_number(block, label, field, offset + 1, 2));
     const auto ddd = static_cast<int>(get_number(block, label, field, offset + 3, 3));
@@ -107,8 +105,8 @@ TapeDate get_date(std::span<const std::uint8_t> block, std::string_view label,
         return TapeDate{};
     }
     if (ddd > 366) {
-        throw emu::InputError(std::string(label) + " " + std::string(field) + " '" +
-                              get_raw(block, offset, 6) + "' has day " + std::to_string(ddd));
+        throw InputError(std::string(label) + " " + std::string(field) + " '" +
+                         get_raw(block, offset, 6) + "' has day " + std::to_string(ddd));
     }
     const int base = century == ' ' ? 1900 : (century == '0' ? 2000 : 2100);
     return TapeDate{.year = base + yy, .day = ddd};
@@ -124,15 +122,14 @@ void expect_label(std::span<const std::uint8_t> block, std::string_view what,
                   std::initializer_list<std::string_view> ids) {
     const auto id = label_id(block);
     if (!id || std::find(ids.begin(), ids.end(), *id) == ids.end()) {
-        throw emu::InputError("not a " + std::string(what) + " label (" +
-                              std::to_string(block.size()) + " bytes" +
-                              (id ? ", '" + *id + "'" : std::string{}) + ")");
+        throw InputError("not a " + std::string(what) + " label (" + std::to_string(block.size()) +
+                         " bytes" + (id ? ", '" + *id + "'" : std::string{}) + ")");
     }
 }
 
 void check_id(std::string_view id, std::initializer_list<std::string_view> ids) {
     if (std::find(ids.begin(), ids.end(), id) == ids.end()) {
-        throw emu::InputError("label identifier '" + std::string(id) + "' is not allowed here");
+        throw InputError("label identifier '" + std::string(id) + "' is not allowed here");
     }
 }
 
@@ -194,7 +191,7 @@ std::string dataset_id_of(std::string_view dsname) {
 
 LabelRecord build_vol1(const Vol1Label& label) {
     if (const std::string problem = check_volser(label.volser); !problem.empty()) {
-        throw emu::InputError("VOL1: " + problem);
+        throw InputError("VOL1: " + problem);
     }
     LabelRecord record = blank_record();
     put_text(record, "VOL1", "label identifier", 0, 4, "VOL1");
@@ -234,8 +231,8 @@ LabelRecord build_label2(const DataSetLabel2& label) {
     check_id(label.id, {"HDR2", "EOF2", "EOV2"});
     const std::string_view id = label.id;
     if (label.recfm != 'F' && label.recfm != 'V' && label.recfm != 'U') {
-        throw emu::InputError(std::string(id) + " record format '" + std::string(1, label.recfm) +
-                              "' is not F, V or U");
+        throw InputError(std::string(id) + " record format '" + std::string(1, label.recfm) +
+                         "' is not F, V or U");
     }
     LabelRecord record = blank_record();
     put_text(record, id, "label identifier", 0, 4, label.id);
@@ -291,8 +288,8 @@ DataSetLabel2 parse_label2(std::span<const std::uint8_t> block) {
     label.id = id;
     label.recfm = emu::ebcdic_to_ascii(block[4]);
     if (label.recfm != 'F' && label.recfm != 'V' && label.recfm != 'U') {
-        throw emu::InputError(id + " record format (byte 4) '" + std::string(1, label.recfm) +
-                              "' is not F, V or U");
+        throw InputError(id + " record format (byte 4) '" + std::string(1, label.recfm) +
+                         "' is not F, V or U");
     }
     label.blksize = static_cast<std::uint32_t>(get_number(block, id, "block length", 5, 5));
     label.lrecl = static_cast<std::uint32_t>(get_number(block, id, "record length", 10, 5));
@@ -309,7 +306,7 @@ namespace {
 // Reads the tape block by block for read_directory, naming blocks from 1 in errors.
 class DirectoryReader {
 public:
-    explicit DirectoryReader(AwsTape& tape) : m_tape(tape) { m_tape.rewind(); }
+    explicit DirectoryReader(dev::AwsTape& tape) : m_tape(tape) { m_tape.rewind(); }
 
     std::size_t position() const { return m_tape.position(); }
     bool at_end() const { return m_tape.at_end_of_data(); }
@@ -329,8 +326,8 @@ public:
     }
     void skip() { m_tape.seek(position() + 1); }
     [[noreturn]] void fail(const std::string& what) const {
-        throw emu::InputError("tape '" + m_tape.path().string() + "', block " +
-                              std::to_string(position() + 1) + ": " + what);
+        throw InputError("tape '" + m_tape.path().string() + "', block " +
+                         std::to_string(position() + 1) + ": " + what);
     }
     void expect_tape_mark(const std::string& after) {
         if (!at_tape_mark()) {
@@ -341,18 +338,18 @@ public:
     template <class Parse> auto parse(Parse parse_label) {
         try {
             return parse_label(peek());
-        } catch (const emu::InputError& error) {
+        } catch (const InputError& error) {
             fail(error.what());
         }
     }
 
 private:
-    AwsTape& m_tape;
+    dev::AwsTape& m_tape;
     std::vector<std::uint8_t> m_data;
 };
 
 // Counts data blocks up to the next tape mark (not passing it).
-void count_data(AwsTape& tape, TapeFile& file) {
+void count_data(dev::AwsTape& tape, TapeFile& file) {
     file.first_block = tape.position();
     while (!tape.at_end_of_data() && !tape.block(tape.position()).tape_mark) {
         const std::uint32_t length = tape.block(tape.position()).length;
@@ -369,7 +366,7 @@ bool is_label(const std::optional<std::string>& id, std::initializer_list<std::s
                              [&](std::string_view prefix) { return id->rfind(prefix, 0) == 0; });
 }
 
-void read_unlabelled(AwsTape& tape, TapeDirectory& directory) {
+void read_unlabelled(dev::AwsTape& tape, TapeDirectory& directory) {
     while (!tape.at_end_of_data()) {
         TapeFile file;
         file.number = directory.files.size() + 1;
@@ -394,7 +391,7 @@ void read_unlabelled(AwsTape& tape, TapeDirectory& directory) {
 
 } // namespace
 
-TapeDirectory read_directory(AwsTape& tape) {
+TapeDirectory read_directory(dev::AwsTape& tape) {
     TapeDirectory directory;
     DirectoryReader reader(tape);
     if (reader.peek_label() != std::optional<std::string>("VOL1")) {
@@ -483,12 +480,12 @@ TapeDirectory read_directory(AwsTape& tape) {
     return directory;
 }
 
-void append_labelled_file(AwsTape& tape, const TapeDirectory& directory, const DataSetLabel1& hdr1,
-                          const DataSetLabel2& hdr2,
+void append_labelled_file(dev::AwsTape& tape, const TapeDirectory& directory,
+                          const DataSetLabel1& hdr1, const DataSetLabel2& hdr2,
                           std::span<const std::vector<std::uint8_t>> blocks) {
     if (blocks.size() > 999'999) {
-        throw emu::InputError("a data set of " + std::to_string(blocks.size()) +
-                              " blocks does not fit the 6-digit EOF1 block count");
+        throw InputError("a data set of " + std::to_string(blocks.size()) +
+                         " blocks does not fit the 6-digit EOF1 block count");
     }
     DataSetLabel1 header1 = hdr1;
     header1.id = "HDR1";
@@ -519,4 +516,4 @@ void append_labelled_file(AwsTape& tape, const TapeDirectory& directory, const D
     tape.write_tape_mark();
 }
 
-} // namespace dev
+} // namespace emu

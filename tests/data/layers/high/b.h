@@ -1,0 +1,3 @@
+// High: may include low.
+#pragma once
+#include "low/a.h"

@@ -1,0 +1,2 @@
+// Low: includes nothing above it.
+#pragma once
