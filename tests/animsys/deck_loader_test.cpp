@@ -8,36 +8,17 @@
 #include "animsys/library/libraries.h"
 #include "animsys/sequence/motion_mapping.h"
 #include "emulator/core/error.h"
-#include "emulator/core/host_file.h"
 #include "emulator/dasd/image_volume_store.h"
 #include "tests/support/host_tools.h"
 #include "tests/support/pack_tools.h"
+#include "tests/support/shipped_deck.h"
 #include "tests/support/test_installation.h"
 
 #include <filesystem>
 #include <gtest/gtest.h>
-#include <source_location>
 
 namespace anim::batch {
 namespace {
-
-std::filesystem::path shipped_deck() {
-    const std::filesystem::path here = std::source_location::current().file_name();
-    return here.parent_path().parent_path().parent_path() / "tapes" / "decks" / "manwoman.deck";
-}
-
-std::vector<dev::CardImage> shipped_images() {
-    return dev::parse_deck(emu::read_host_file(shipped_deck(), "deck"), "manwoman.deck");
-}
-
-Deck shipped() {
-    const std::vector<dev::CardImage> images = shipped_images();
-    std::vector<Card> cards;
-    for (std::size_t k = 0; k < images.size(); ++k) {
-        cards.push_back(card_from_image(static_cast<int>(k + 1), images[k]));
-    }
-    return parse_deck(cards);
-}
 
 // One card: each text placed at its column (1 first).
 std::string card(std::initializer_list<std::pair<int, std::string_view>> fields) {
@@ -116,7 +97,7 @@ protected:
     }
     // The shipped deck, then WOMRUN made from RUN by motion mapping (R-Q6), as the main job does.
     void load_shipped_and_map() {
-        (void)load_deck(*t.machine, area, lib, shipped());
+        (void)load_deck(*t.machine, area, lib, test::shipped_deck());
         (void)map_motion(area, lib, "RUN", "WOMAN", "WOMRUN");
     }
     std::string error_of(const Deck& deck, LoadOptions options = {}) {
@@ -138,7 +119,8 @@ protected:
 
 // R-I6, R-F3: every item of the MAN and WOMAN deck, core -> pack -> core byte for byte.
 TEST_F(DeckLoaderTest, RI6_RF3_ManWomanRoundTripsByteForByte) {
-    const LoadReport r = load_deck(*t.machine, area, lib, shipped(), {.keep_in_core = true});
+    const LoadReport r =
+        load_deck(*t.machine, area, lib, test::shipped_deck(), {.keep_in_core = true});
     ASSERT_EQ(r.items.size(), 36U); // 32 UPICs, 2 SPICs, 1 angle table, 1 sequence
     int upics = 0;
     for (const StoredItem& i : r.items) {
@@ -199,7 +181,7 @@ TEST_F(DeckLoaderTest, RS7_ReferenceCountsAfterTheLoad) {
 // Golden bytes (layouts.md sections 2, 3, 5, 11): UPIC MAN.NECK, its index row's specific bytes,
 // SPIC MAN's header and the SEQ.LIB row of RUN.
 TEST_F(DeckLoaderTest, RI6_GoldenBytesOfTheLoadedItems) {
-    (void)load_deck(*t.machine, area, lib, shipped());
+    (void)load_deck(*t.machine, area, lib, test::shipped_deck());
     const Bytes neck = lib.fetch(IndexId::upic, "MAN", "NECK");
     const Bytes expected_neck{
         0x00, 0x07, 0x00, 0x07, 0x00, 0x02, 0x00, 0x02, 0x00, 0x00, // NA 7 NU 7 HA 2 HU 2
@@ -240,7 +222,7 @@ TEST_F(DeckLoaderTest, RI6_GoldenBytesOfTheLoadedItems) {
 
 // R-I6: a deck with one bad reference stores nothing; the message names the card and field.
 TEST_F(DeckLoaderTest, RI6_ABadReferenceStoresNothing) {
-    Deck deck = shipped();
+    Deck deck = test::shipped_deck();
     deck.sequences[0].angle_table = "RUNB";
     const int card = deck.sequences[0].card;
     const std::vector<ControlRow> before = controls();
@@ -257,11 +239,11 @@ TEST_F(DeckLoaderTest, RI6_ABadReferenceStoresNothing) {
 TEST_F(DeckLoaderTest, RS7_TakenNamesAndReplacing) {
     load_shipped_and_map();
     const std::vector<ControlRow> before = controls();
-    const std::string taken = error_of(shipped());
+    const std::string taken = error_of(test::shipped_deck());
     EXPECT_NE(taken.find("(UPIC MAN.TRUNK, NAME): UPIC MAN.TRUNK IS ALREADY IN THE LIBRARY"),
               std::string::npos)
         << taken;
-    const std::string used = error_of(shipped(), {.replace = true});
+    const std::string used = error_of(test::shipped_deck(), {.replace = true});
     EXPECT_NE(used.find("UPIC MAN.TRUNK IS USED BY SPIC MAN: DON'T MODIFY"), std::string::npos)
         << used;
     expect_same(before, controls());
@@ -280,7 +262,7 @@ TEST_F(DeckLoaderTest, RS7_TakenNamesAndReplacing) {
 // R-Q2: the sequences go into one in-core table as they are read; it is freed with the arrays.
 TEST_F(DeckLoaderTest, RQ2_SequencesGoIntoOneTableInCore) {
     const AreaUsage usage = area.usage();
-    const LoadReport freed = load_deck(*t.machine, area, lib, shipped());
+    const LoadReport freed = load_deck(*t.machine, area, lib, test::shipped_deck());
     (void)map_motion(area, lib, "RUN", "WOMAN", "WOMRUN");
     EXPECT_FALSE(freed.sequence_table.has_value());
     EXPECT_EQ(area.usage().in_use, usage.in_use); // every array of the load is freed
@@ -393,7 +375,7 @@ TEST_F(DeckLoaderTest, RI6_RF3_EveryOtherKindLoadsAndRoundTrips) {
 // A curve of the wrong kind and a hinge row that is no hinge of the father's UPIC (read from the
 // index row's HU when the UPIC is in the library).
 TEST_F(DeckLoaderTest, RI6_WrongKindAndBadHingeAreRefused) {
-    (void)load_deck(*t.machine, area, lib, shipped());
+    (void)load_deck(*t.machine, area, lib, test::shipped_deck());
     const Deck curve =
         deck_of({statement("RCC", "NAME=SPIN"), card({{1, "15.0"}}), statement("ACT", "SCENE=S1"),
                  card({{1, "A"}, {10, "1"}, {12, "RUN"}, {19, "1"}, {25, "9"}}),
@@ -425,7 +407,8 @@ TEST_F(DeckLoaderTest, RI6_CoreFullStoresNothing) {
 
 // R-I6: the whole job, cards through the 2540 by channel program, the listing on the 1403.
 TEST_F(DeckLoaderTest, RI6_TheJobReadsTheReaderAndPrintsTheListing) {
-    const LoadJobReport job = run_load_job(*t.machine, area, lib, shipped_images(), "MANWOMAN");
+    const LoadJobReport job =
+        run_load_job(*t.machine, area, lib, test::shipped_deck_images(), "MANWOMAN");
     EXPECT_EQ(job.cards, 349U);
     ASSERT_TRUE(job.load.has_value()) << job.error;
     EXPECT_EQ(job.load->items.size(), 36U);
@@ -440,7 +423,8 @@ TEST_F(DeckLoaderTest, RI6_TheJobReadsTheReaderAndPrintsTheListing) {
     EXPECT_NE(paper.find("36 ITEMS STORED"), std::string::npos);
     EXPECT_GE(job.lines, 39U);
     // A refused deck is printed and nothing is stored.
-    const LoadJobReport again = run_load_job(*t.machine, area, lib, shipped_images(), "AGAIN");
+    const LoadJobReport again =
+        run_load_job(*t.machine, area, lib, test::shipped_deck_images(), "AGAIN");
     EXPECT_FALSE(again.load.has_value());
     EXPECT_NE(t.paper.str().find("DECK REFUSED, NOTHING STORED: card 18 (UPIC MAN.TRUNK, NAME)"),
               std::string::npos);
@@ -449,7 +433,7 @@ TEST_F(DeckLoaderTest, RI6_TheJobReadsTheReaderAndPrintsTheListing) {
 // R-Q6: "create a WOMAN and then by a simple mapping command create a new sequence WOMANRUN"
 // (l. 1536-1538). RUN's angle table on WOMAN, whose 16 B names are MAN's: every row matches.
 TEST_F(DeckLoaderTest, RQ6_RunMappedOntoWomanByOneCommand) {
-    (void)load_deck(*t.machine, area, lib, shipped());
+    (void)load_deck(*t.machine, area, lib, test::shipped_deck());
     const AreaUsage usage = area.usage();
     const MotionMapping m = map_motion(area, lib, "RUN", "WOMAN", "WOMRUN");
     EXPECT_EQ(m.angle_table, "RUNA");
@@ -474,7 +458,7 @@ TEST_F(DeckLoaderTest, RQ6_RunMappedOntoWomanByOneCommand) {
 // R-Q6, R-A6: a figure that shares only some names. DOG has MAN's TRUNK and LTHIGH and a TAIL
 // of its own: LTHIGH matches, the nine other rows name nothing in DOG and are reported.
 TEST_F(DeckLoaderTest, RQ6_PartlyOverlappingNamesAreReported) {
-    (void)load_deck(*t.machine, area, lib, shipped());
+    (void)load_deck(*t.machine, area, lib, test::shipped_deck());
     const Deck dog = deck_of({
         statement("UPIC", "NAME=DOG.TAIL"),
         card({{5, "0.5"}, {15, "0.0"}, {25, "0"}}),
@@ -498,7 +482,7 @@ TEST_F(DeckLoaderTest, RQ6_PartlyOverlappingNamesAreReported) {
 }
 
 TEST_F(DeckLoaderTest, RQ6_MappingRefusalsNameTheItemAndStoreNothing) {
-    (void)load_deck(*t.machine, area, lib, shipped());
+    (void)load_deck(*t.machine, area, lib, test::shipped_deck());
     (void)load_deck(*t.machine, area, lib,
                     deck_of({statement("SEQ", "NAME=STILL,CODE=SM,PIC=MAN"), "END"}));
     const std::vector<ControlRow> before = controls();

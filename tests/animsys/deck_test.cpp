@@ -4,9 +4,9 @@
 // and the shipped demonstration deck tapes/decks/manwoman.deck is read as the 2540 would read
 // it (80-byte EBCDIC card images) and checked item by item.
 #include "animsys/batch/deck.h"
-#include "devices/reader_2540/card_reader_2540.h"
 #include "emulator/core/error.h"
 #include "emulator/core/host_file.h"
+#include "tests/support/shipped_deck.h"
 
 #include <algorithm>
 #include <array>
@@ -16,7 +16,6 @@
 #include <gtest/gtest.h>
 #include <map>
 #include <set>
-#include <source_location>
 #include <string>
 #include <utility>
 #include <vector>
@@ -665,16 +664,11 @@ TEST(Deck, RI6CardsFromTextAndFromEbcdicImages) {
     EXPECT_EQ(parse_deck(std::vector<Card>{end}).cards, 7);
 }
 
-// The source tree, found from this file's own path.
-std::filesystem::path source_root() {
-    const std::filesystem::path here = std::source_location::current().file_name();
-    return here.parent_path().parent_path().parent_path();
-}
-
 // Every example deck of docs/batch-input.md (a ``` block that begins with a control statement)
 // parses once END is added: the documentation and the parser agree.
 TEST(Deck, RI6DocumentedExamplesParse) {
-    const std::string doc = emu::read_host_file(source_root() / "docs" / "batch-input.md", "doc");
+    const std::string doc =
+        emu::read_host_file(test::source_root() / "docs" / "batch-input.md", "doc");
     std::vector<std::vector<std::string>> blocks;
     bool inside = false;
     std::size_t start = 0;
@@ -710,21 +704,6 @@ TEST(Deck, RI6DocumentedExamplesParse) {
 
 // ---- the shipped deck: tapes/decks/manwoman.deck ----
 
-std::filesystem::path shipped_deck() {
-    return source_root() / "tapes" / "decks" / "manwoman.deck";
-}
-
-// The deck as the 2540 reads it: punched into 80-byte EBCDIC images, translated back.
-Deck read_shipped_deck() {
-    const std::string text = emu::read_host_file(shipped_deck(), "deck");
-    const std::vector<dev::CardImage> images = dev::parse_deck(text, "manwoman.deck");
-    std::vector<Card> cards;
-    for (std::size_t k = 0; k < images.size(); ++k) {
-        cards.push_back(card_from_image(static_cast<int>(k + 1), images[k]));
-    }
-    return parse_deck(cards);
-}
-
 const UpicItem& upic_named(const Deck& deck, const std::string& a, const std::string& b) {
     const auto it = std::find_if(deck.upics.begin(), deck.upics.end(),
                                  [&](const UpicItem& u) { return u.a == a && u.b == b; });
@@ -735,7 +714,7 @@ const UpicItem& upic_named(const Deck& deck, const std::string& a, const std::st
 // R-I6, R-Q6: the MAN, the WOMAN with the same 16 B names, RUNA and RUN (the main job maps RUN
 // onto WOMAN as WOMRUN).
 TEST(Deck, RI6ShippedManWomanDeckParses) {
-    const Deck deck = read_shipped_deck();
+    const Deck deck = test::shipped_deck();
     EXPECT_EQ(deck.upics.size(), 32U);
     ASSERT_EQ(deck.spics.size(), 2U);
     EXPECT_EQ(deck.spics[0].name, "MAN");
@@ -790,7 +769,7 @@ TEST(Deck, RI6ShippedManWomanDeckParses) {
 // The drawings: inside the picture area, about 6 inches tall, and every son's pivot on the
 // father's hinge it names (R-S2), so that the figures are joined as stored.
 TEST(Deck, RI6ShippedFiguresAreJoinedAtTheirHinges) {
-    const Deck deck = read_shipped_deck();
+    const Deck deck = test::shipped_deck();
     for (const SpicItem& spic : deck.spics) {
         double top = -100.0, bottom = 100.0;
         for (const SpicNode& node : spic.nodes) {

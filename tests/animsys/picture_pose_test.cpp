@@ -7,17 +7,15 @@
 #include "animsys/picture/pose.h"
 #include "animsys/picture/spic_ops.h"
 #include "animsys/picture/upic_ops.h"
-#include "emulator/core/host_file.h"
 #include "tests/support/animsys_area.h"
+#include "tests/support/shipped_deck.h"
 
 #include <cmath>
 #include <cstdint>
-#include <filesystem>
 #include <gtest/gtest.h>
 #include <map>
 #include <memory>
 #include <numbers>
-#include <source_location>
 #include <string>
 #include <vector>
 
@@ -201,21 +199,13 @@ TEST(PictureFrame, RA2FrameArraysAreByteExact) {
 
 // ---- the 16-limb MAN of the shipped deck ----
 
-std::filesystem::path source_root() {
-    const std::filesystem::path here = std::source_location::current().file_name();
-    return here.parent_path().parent_path().parent_path();
-}
-
 // The deck's MAN and RUNA built through the views, as the batch loader would.
 struct Man {
     std::unique_ptr<SpicArray> spic;
     std::unique_ptr<AngleTable> runa;
 };
 Man build_man(ArrayArea& area) {
-    const std::string text =
-        emu::read_host_file(source_root() / "tapes" / "decks" / "manwoman.deck", "deck");
-    const std::vector<batch::Card> cards = batch::cards_from_text(text);
-    const batch::Deck deck = batch::parse_deck(cards);
+    const batch::Deck deck = test::shipped_deck();
     for (const batch::UpicItem& u : deck.upics) {
         if (u.a != "MAN") {
             continue;

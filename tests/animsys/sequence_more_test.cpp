@@ -10,31 +10,17 @@
 #include "animsys/sequence/convert.h"
 #include "animsys/sequence/sequence_frames.h"
 #include "emulator/core/error.h"
-#include "emulator/core/host_file.h"
 #include "emulator/dasd/image_volume_store.h"
 #include "tests/support/host_tools.h"
 #include "tests/support/pack_tools.h"
+#include "tests/support/shipped_deck.h"
 #include "tests/support/test_installation.h"
 
 #include <filesystem>
 #include <gtest/gtest.h>
-#include <source_location>
 
 namespace anim {
 namespace {
-
-batch::Deck shipped() {
-    const std::filesystem::path here = std::source_location::current().file_name();
-    const std::filesystem::path deck =
-        here.parent_path().parent_path().parent_path() / "tapes" / "decks" / "manwoman.deck";
-    const std::vector<dev::CardImage> images =
-        dev::parse_deck(emu::read_host_file(deck, "deck"), "manwoman.deck");
-    std::vector<batch::Card> cards;
-    for (std::size_t k = 0; k < images.size(); ++k) {
-        cards.push_back(batch::card_from_image(static_cast<int>(k + 1), images[k]));
-    }
-    return batch::parse_deck(cards);
-}
 
 class MoreFramesTest : public ::testing::Test {
 protected:
@@ -43,7 +29,7 @@ protected:
         t.machine->disk(0).mount(dev::CkdImage::open(pack));
         services.mount(0);
         lib.format(LibrarySpace{.library_tracks = 20, .library_secondary = 20});
-        (void)batch::load_deck(*t.machine, area, lib, shipped());
+        (void)batch::load_deck(*t.machine, area, lib, test::shipped_deck());
     }
 
     void store(const SequenceEntry& e) {
