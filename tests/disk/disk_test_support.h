@@ -1,12 +1,13 @@
 // Shared set-up for the 2314 tests: a scratch directory for pack images, a 2314 drive on a
-// high-speed multiplexor channel (channel 1, unit X'90', so address X'190'), channel programs
-// written into emu::CoreStorage, and helpers to build tracks. The channel and storage are the
-// real ones (emulator/channel), so every CCW runs as it will in the installation.
+// high-speed multiplexor channel (channel 1, unit X'90', so address X'190') in the shared device
+// rig, the 2314's own channel-program steps, and helpers to build tracks. The channel and storage
+// are the real ones (emulator/channel), so every CCW runs as it will in the installation.
 #pragma once
 
 #include "devices/disk_2314/ckd_image.h"
 #include "devices/disk_2314/disk_2314.h"
 #include "emulator/channel/channel.h"
+#include "tests/support/device_rig.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -65,31 +66,18 @@ inline constexpr std::uint8_t cc_flag = emu::Ccw::chain_command;
 inline constexpr std::uint8_t sli_flag = emu::Ccw::suppress_length;
 inline constexpr emu::Ticks byte_ns = Timing2314::byte_ns;
 
-class DiskChannel : public ::testing::Test {
+// The 2314 at X'190' on 64 KiB of core (tests/support/device_rig.h).
+class DiskChannel : public ::testing::Test, public emu::test::DeviceRig<Disk2314> {
 protected:
+    DiskChannel() : DeviceRig(disk_address, 65'536) {}
+
     void SetUp() override {
         pack_path = scratch_path("pack.2314");
         disk.mount(CkdImage::create(pack_path));
-        channel.attach(0x90, disk);
     }
 
     CkdImage& pack() { return *disk.pack(); }
 
-    void ccw(std::uint32_t at, std::uint8_t command, std::uint32_t data, std::uint8_t flags,
-             std::uint16_t count) {
-        storage.store_u64(
-            at, emu::Ccw{.command = command, .data_address = data, .flags = flags, .count = count}
-                    .encode());
-    }
-    void bytes_at(std::uint32_t at, const std::vector<std::uint8_t>& bytes) {
-        for (std::size_t i = 0; i < bytes.size(); ++i) {
-            storage.store_u8(static_cast<std::uint32_t>(at + i), bytes[i]);
-        }
-    }
-    std::vector<std::uint8_t> bytes(std::uint32_t at, std::uint32_t n) const {
-        const auto view = storage.view(at, n);
-        return {view.begin(), view.end()};
-    }
     // Seek argument BBCCHH at address.
     void seek_arg(std::uint32_t at, std::uint16_t cc, std::uint16_t hh) {
         bytes_at(at, {0, 0, static_cast<std::uint8_t>(cc >> 8), static_cast<std::uint8_t>(cc),
@@ -102,16 +90,13 @@ protected:
     // SIO of the program at ccw_address; runs to idle and returns the last interruption (the
     // one that ends the program). A CSW stored by SIO itself is returned the same way.
     emu::Interruption run_program(std::uint32_t ccw_address) {
-        storage.store_u32(emu::caw_location,
-                          emu::Caw{.key = 0, .ccw_address = ccw_address}.encode());
         emu::Csw stored{};
-        const emu::ConditionCode cc = channel.start_io(disk_address, &stored);
+        const emu::ConditionCode cc = start(ccw_address, &stored);
         if (cc == emu::ConditionCode::cc1) {
             sio_csw = stored;
         }
         EXPECT_TRUE(cc == emu::ConditionCode::cc0 || cc == emu::ConditionCode::cc1);
-        while (loop.run_next()) {
-        }
+        settle();
         emu::Interruption last{
             .device = disk_address, .csw = stored, .when_ns = loop.now(), .seq = 0};
         while (channel.interruption_pending()) {
@@ -126,11 +111,8 @@ protected:
         return bytes(0x7E0, 6);
     }
 
+    Disk2314& disk = device;
     std::filesystem::path pack_path;
-    emu::CoreStorage storage{65'536};
-    emu::EventLoop loop;
-    emu::Channel channel{1, emu::ChannelKind::high_speed_multiplexor, storage, loop};
-    Disk2314 disk;
     emu::Csw sio_csw{};
 };
 

@@ -2,8 +2,8 @@
 // Stop, Write Buffer, Set Buffer Address and Start: X'07' X'01' X'27', gsp-2250.md 3.1) from
 // CCWs in core on a high-speed multiplexor, regeneration on the installation's event loop, and
 // a light-pen attention taken as an interruption with its sense read by a channel program.
-#include "emulator/channel/channel.h"
 #include "tests/display/display_rig.h"
+#include "tests/support/device_rig.h"
 
 #include <gtest/gtest.h>
 
@@ -13,44 +13,24 @@ using dev::Display2250;
 using dev::Order;
 using test::BufferImage;
 
-class Display2250Channel : public ::testing::Test {
+// The 2250 at X'200' on 64 KiB of core (tests/support/device_rig.h).
+class Display2250Channel : public ::testing::Test, public emu::test::DeviceRig<Display2250> {
 protected:
-    Display2250Channel() { channel.attach(0x00, display); }
+    Display2250Channel() : DeviceRig(address, 65'536) {}
 
-    void ccw(std::uint32_t at, std::uint8_t command, std::uint32_t data, std::uint8_t flags,
-             std::uint16_t count) {
-        storage.store_u64(
-            at, emu::Ccw{.command = command, .data_address = data, .flags = flags, .count = count}
-                    .encode());
-    }
-    emu::ConditionCode start(std::uint32_t ccw_address) {
-        storage.store_u32(emu::caw_location,
-                          emu::Caw{.key = 0, .ccw_address = ccw_address}.encode());
-        return channel.start_io(address);
-    }
-    emu::Interruption wait() {
-        const emu::Ticks limit = loop.now() + emu::ns_per_s; // regeneration never goes idle
-        while (!channel.interruption_pending() && loop.now() < limit && loop.run_next()) {
-        }
-        EXPECT_TRUE(channel.interruption_pending());
-        return channel.accept_interruption();
-    }
+    // Regeneration never goes idle: a second of emulated time at most.
+    emu::Interruption wait() { return next_interruption(loop.now() + emu::ns_per_s); }
     void load(const BufferImage& image) {
-        const auto& bytes = image.get();
-        for (std::size_t i = 0; i < bytes.size(); ++i) {
-            storage.store_u8(static_cast<std::uint32_t>(0x4000 + i), bytes[i]);
-        }
+        bytes_at(0x4000, image.get());
         storage.store_u16(0x1000, 0x0000); // buffer address 0
         ccw(0x100, 0x07, 0x1000, emu::Ccw::chain_command, 2);
-        ccw(0x108, 0x01, 0x4000, emu::Ccw::chain_command, static_cast<std::uint16_t>(bytes.size()));
+        ccw(0x108, 0x01, 0x4000, emu::Ccw::chain_command,
+            static_cast<std::uint16_t>(image.get().size()));
         ccw(0x110, 0x27, 0x1000, 0, 2);
     }
 
-    emu::CoreStorage storage{65'536};
-    emu::EventLoop loop;
-    emu::Channel channel{2, emu::ChannelKind::high_speed_multiplexor, storage, loop};
-    Display2250 display;
-    emu::DeviceAddress address{0x200};
+    static constexpr emu::DeviceAddress address{0x200};
+    Display2250& display = device;
 };
 
 TEST_F(Display2250Channel, BufferLoadChainStartsRegeneration) {

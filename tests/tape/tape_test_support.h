@@ -1,14 +1,16 @@
 // Shared pieces of the 2400 tape tests: a scratch directory per test, host file helpers, and a
-// machine of one high-speed multiplexor channel with a 2401 at X'180' whose channel programs sit
-// in emu::CoreStorage, as the installation wires it.
+// 2401 at X'180' on one high-speed multiplexor channel in the shared device rig, as the
+// installation wires it, with the 2400's own way of ending a motion command.
 #pragma once
 
 #include "devices/tape_2400/aws_tape.h"
 #include "devices/tape_2400/tape_2400.h"
 #include "emulator/channel/channel.h"
-#include "emulator/storage/core_storage.h"
+#include "tests/support/device_rig.h"
 #include "tests/support/host_tools.h"
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -51,30 +53,23 @@ inline AwsRecord tape_mark() {
     return AwsRecord{.data = {}, .tape_mark = true};
 }
 
-// One high-speed multiplexor channel (burst mode, 0.5 us a byte) with the tape unit at X'180'.
-class TapeMachine {
+// One high-speed multiplexor channel (burst mode, 0.5 us a byte) with the tape unit at X'180' on
+// 256 KiB of core (tests/support/device_rig.h).
+class TapeMachine : public emu::test::DeviceRig<Tape2400> {
 public:
     static constexpr emu::DeviceAddress address{0x180};
     static constexpr std::uint32_t ccw_area = 0x100;
 
-    explicit TapeMachine(TapeReel reel = {}) : drive(reel) { channel.attach(0x80, drive); }
+    explicit TapeMachine(TapeReel reel = {}) : DeviceRig(address, 262'144, reel) {}
 
-    void ccw(std::uint32_t at, std::uint8_t command, std::uint32_t data, std::uint8_t flags,
-             std::uint16_t count) {
-        storage.store_u64(
-            at, emu::Ccw{.command = command, .data_address = data, .flags = flags, .count = count}
-                    .encode());
-    }
     // Starts the channel program at ccw_address and runs the clock until its ending
     // interruption. A channel program that ends with a tape motion control command ends with
     // channel end (at initial selection) and then a device end interruption when the tape has
     // moved: the two are reported as one, at the device end's time.
     emu::Interruption run(std::uint32_t ccw_address = ccw_area) {
-        storage.store_u32(emu::caw_location,
-                          emu::Caw{.key = 0, .ccw_address = ccw_address}.encode());
         started_ns = loop.now();
         emu::Csw stored{};
-        const emu::ConditionCode cc = channel.start_io(address, &stored);
+        const emu::ConditionCode cc = start(ccw_address, &stored);
         emu::Interruption taken{.device = address, .csw = stored, .when_ns = loop.now()};
         if (cc != emu::ConditionCode::cc1) {
             EXPECT_EQ(cc, emu::ConditionCode::cc0);
@@ -92,26 +87,11 @@ public:
         end.csw.count = taken.csw.count;
         return end;
     }
-    emu::Interruption next_interruption() {
-        while (!channel.interruption_pending() && loop.run_next()) {
-        }
-        EXPECT_TRUE(channel.interruption_pending());
-        return channel.interruption_pending() ? channel.accept_interruption() : emu::Interruption{};
-    }
     // One command (no chaining).
     emu::Interruption command(std::uint8_t code, std::uint32_t data = 0x2000,
                               std::uint16_t count = 1, std::uint8_t flags = 0x20) {
         ccw(ccw_area, code, data, flags, count);
         return run();
-    }
-    // Runs the clock until no event is pending (rewinds finish).
-    void settle() {
-        while (loop.run_next()) {
-        }
-    }
-    std::vector<std::uint8_t> bytes(std::uint32_t at, std::uint32_t n) const {
-        const auto view = storage.view(at, n);
-        return {view.begin(), view.end()};
     }
     std::array<std::uint8_t, 6> sense() {
         const auto taken = command(0x04, 0x3000, 6, 0);
@@ -122,10 +102,7 @@ public:
         return out;
     }
 
-    emu::CoreStorage storage{262'144};
-    emu::EventLoop loop;
-    emu::Channel channel{1, emu::ChannelKind::high_speed_multiplexor, storage, loop};
-    Tape2400 drive;
+    Tape2400& drive = device;
     emu::Ticks started_ns = 0;
 };
 
