@@ -17,6 +17,7 @@
 #include "tests/support/shipped_deck.h"
 #include "tests/support/test_installation.h"
 
+#include <array>
 #include <filesystem>
 #include <gtest/gtest.h>
 
@@ -60,12 +61,21 @@ protected:
     }
     // BALL: an unstructured frame set (R-Q3 SA) of `n` frames, frame k at y = k.
     void store_ball(int n) {
+        std::vector<double> ys;
+        for (int k = 1; k <= n; ++k) {
+            ys.push_back(1.0 * k);
+        }
+        store_frame_set("BALL", ys);
+    }
+    // An unstructured frame set of a two-point line, frame k at y = ys[k - 1].
+    void store_frame_set(const std::string& name, const std::vector<double>& ys) {
+        const int n = static_cast<int>(ys.size());
         std::vector<Bytes> frames;
         std::vector<std::uint32_t> lengths;
-        for (int k = 1; k <= n; ++k) {
-            UpicArray f = UpicArray::create(area, "BALL", "", 2, 1);
-            (void)f.add_point({.x = 0.0, .y = 1.0 * k, .intensity = 0});
-            (void)f.add_point({.x = 1.0, .y = 1.0 * k, .intensity = 1});
+        for (const double y : ys) {
+            UpicArray f = UpicArray::create(area, name, "", 2, 1);
+            (void)f.add_point({.x = 0.0, .y = y, .intensity = 0});
+            (void)f.add_point({.x = 1.0, .y = y, .intensity = 1});
             frames.push_back(f.item_bytes());
             lengths.push_back(static_cast<std::uint32_t>(frames.back().size()));
             area.free(f.handle());
@@ -76,10 +86,10 @@ protected:
         }
         lib.store({.index = IndexId::upic,
                    .kind = 0x02,
-                   .name = "BALL",
+                   .name = name,
                    .specific = halfwords(static_cast<std::uint16_t>(n))},
                   item);
-        lib.add_frame_set("BALL", "", false);
+        lib.add_frame_set(name, "", false);
     }
     UpicPoint point(const SequenceFrame& f, const std::string& b, int row) {
         for (const PicturePart& p : f.picture.parts) {
@@ -130,6 +140,9 @@ TEST_F(SequenceFramesTest, RQ1RQ3SpstRunHas21FramesAndItsKeyFramesAreComputeFram
     EXPECT_TRUE(run.structured());
     const SpicArray man(area, handle_of(ArrayKind::spic, "MAN"));
     const AngleTable table(area, handle_of(ArrayKind::angle_table, "RUNA"));
+    // The emulated CPU time charged for each key frame (deterministic, as every emulated time).
+    const std::array<emu::Ticks, 6> key_cpu_ns{33'833'360, 40'047'920, 46'262'480,
+                                               46'369'040, 46'375'600, 46'282'160};
     for (int key = 1; key <= 6; ++key) {
         const SequenceFrame f = run.frame(1 + 4 * (key - 1), "F");
         EXPECT_EQ(f.how.rfind("KEY FRAME " + std::to_string(key), 0), 0U) << f.how;
@@ -137,7 +150,7 @@ TEST_F(SequenceFramesTest, RQ1RQ3SpstRunHas21FramesAndItsKeyFramesAreComputeFram
         const FrameResult r = compute_frame(area, man, table, key, "G");
         const PointDistance d = max_point_distance(area, f.picture, r.picture);
         EXPECT_LT(d.distance, hfp) << "key " << key;
-        EXPECT_GT(f.cpu_ns, 0);
+        EXPECT_EQ(f.cpu_ns, key_cpu_ns[key - 1]) << "key " << key;
         free_picture(area, r.picture);
         free_picture(area, f.picture);
     }
@@ -153,8 +166,9 @@ TEST_F(SequenceFramesTest, RA5SpstInbetweensByPointsAndByAnglesDiffer) {
     EXPECT_EQ(p.how, "IN-BETWEEN 2 OF 3, KEY FRAMES 1-2");
     EXPECT_EQ(a.how, "IN-BETWEEN 2 OF 3 BY ANGLES, KEY FRAMES 1-2");
     const PointDistance d = max_point_distance(area, p.picture, a.picture);
-    EXPECT_GT(d.distance, 0.01);
-    EXPECT_LT(d.distance, 1.0);
+    EXPECT_NEAR(d.distance, 0.164995, hfp); // the left foot's toe again
+    EXPECT_EQ(d.b, "LFOOT");
+    EXPECT_EQ(d.row, 5);
     free_picture(area, p.picture);
     free_picture(area, a.picture);
     const SequenceFrame pk = points.frame(5, "P");
@@ -164,14 +178,46 @@ TEST_F(SequenceFramesTest, RA5SpstInbetweensByPointsAndByAnglesDiffer) {
     free_picture(area, ak.picture);
 }
 
-// R-Q1: the cyclic check is measured, not enforced.
+// R-Q1: the cyclic check is measured, not enforced. The shipped RUN is not a true cycle
+// (docs/sequences.md): its join, frame 21 back to frame 1, is larger than the ordinary step
+// from frame 1 to frame 2, so it is found not cyclic at the implementation's tolerance of one
+// ordinary step (CyclicCheck::cyclic's default factor 1).
 TEST_F(SequenceFramesTest, RQ1CyclicCheckMeasuresTheJoin) {
     SequenceFrames run(area, lib, "RUN");
     const CyclicCheck c = run.cyclic_check("C");
-    EXPECT_GT(c.join, 0.0);
-    EXPECT_GT(c.first_step, 0.0);
-    EXPECT_FALSE(c.b.empty());
-    EXPECT_EQ(c.cyclic(1e6), true);
+    EXPECT_NEAR(c.join, 0.933378, hfp); // the left foot's toe, frame 21 -> frame 1
+    EXPECT_NEAR(c.first_step, 0.431365, hfp);
+    EXPECT_EQ(c.b, "LFOOT");
+    EXPECT_EQ(c.row, 5);
+    EXPECT_FALSE(c.cyclic());
+    EXPECT_NEAR(c.join / c.first_step, 2.1638, 0.0001); // "about twice a normal step"
+    EXPECT_TRUE(c.cyclic(2.164));
+}
+
+// R-Q1: a sequence that is a true cycle (a line moving up two steps and down again, the last
+// frame one ordinary step from the first) is found cyclic at one step and not at less; one whose
+// last frame is 1/256 inch further is found not cyclic at one step.
+TEST_F(SequenceFramesTest, RQ1CyclicCheckFindsATrueCycleAndOneJustPast) {
+    // Each y is exact in short HFP, so the distances are exact too.
+    store_frame_set("LOOP", {1.0, 2.0, 3.0, 2.0});
+    store(SequenceEntry::sa("LOOPS", "LOOP", 0));
+    SequenceFrames loop(area, lib, "LOOPS");
+    const CyclicCheck cycle = loop.cyclic_check("C");
+    EXPECT_EQ(cycle.join, 1.0);
+    EXPECT_EQ(cycle.first_step, 1.0);
+    EXPECT_TRUE(cycle.cyclic());
+    EXPECT_FALSE(cycle.cyclic(1.0 - 1.0 / 256));
+
+    store_frame_set("PAST", {1.0, 2.0, 3.0, 2.0 + 1.0 / 256});
+    store(SequenceEntry::sa("PASTS", "PAST", 0));
+    SequenceFrames past(area, lib, "PASTS");
+    const CyclicCheck jump = past.cyclic_check("C");
+    EXPECT_EQ(jump.join, 1.0 + 1.0 / 256);
+    EXPECT_EQ(jump.first_step, 1.0);
+    EXPECT_EQ(jump.b, "");
+    EXPECT_EQ(jump.row, 3); // both points move alike; the first of them is named
+    EXPECT_FALSE(jump.cyclic());
+    EXPECT_TRUE(jump.cyclic(1.0 + 1.0 / 128));
 }
 
 // R-Q3 SA with IF 2, 0, -1, -2 over a 5-frame set: 13, 5, 5 and 3 frames.
