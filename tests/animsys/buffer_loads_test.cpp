@@ -38,7 +38,7 @@ struct Rig {
 };
 
 // R-V2, R-V3: two pictures shown and kept; played back, the 2250 shows the second exactly as
-// it was shown, and both are timed.
+// it was shown, and each frame is timed against its 24th of a second.
 TEST(BufferLoads, RV2RV3TheListsPlayedBackAreTheListsShown) {
     Rig t;
     BufferLoads loads(t.services, 0);
@@ -53,18 +53,27 @@ TEST(BufferLoads, RV2RV3TheListsPlayedBackAreTheListsShown) {
     // The buffer in core is overwritten by the playback's reads.
     const Playback p = loads.play(t.library, t.supervisor, t.area.address(t.display.buffer()));
     ASSERT_EQ(p.frames.size(), 2U);
+    EXPECT_EQ(ra.buffer_bytes, 16U); // timer, mode, the positioning, one vector, the transfer
+    EXPECT_EQ(p.frames[0].bytes, ra.buffer_bytes);
     EXPECT_EQ(p.frames[1].bytes, rb.buffer_bytes);
-    for (const PlayedFrame& f : p.frames) {
-        EXPECT_GT(f.read_ns, 0);
-        EXPECT_GT(f.load_ns, 0);
-    }
+    // A's read finds the arm where the recording left it and takes longer than a 24th of a
+    // second; B's block follows at once.
+    EXPECT_EQ(p.frames[0].read_ns, 58'816'955);
+    EXPECT_EQ(p.frames[1].read_ns, 11'911'965);
+    // 16 bytes at the 2250 buffer's microsecond a byte, plus the 64.5 us every load takes.
+    EXPECT_EQ(p.frames[0].load_ns, 80'500);
+    EXPECT_EQ(p.frames[1].load_ns, 80'500);
     (void)t.library.measure();
     EXPECT_EQ(t.device.last_regeneration().strokes, shown);
-    // Two frames at 24 a second last two 24ths of a second when they keep up.
-    if (p.on_time() == 2) {
-        EXPECT_EQ(p.achieved_millihertz(), 24'000U);
-    }
-    EXPECT_NE(p.text().find("2 BUFFER LOADS"), std::string::npos);
+    // A is on the 2250 17.3 ms after its 24th of a second is over, B in time for its own: one
+    // frame on time. The playback still lasts its two 24ths (2 x 41,666,666 ns), so 24 a second
+    // is achieved.
+    EXPECT_EQ(p.frames[0].late_ns, 17'330'789);
+    EXPECT_EQ(p.frames[1].late_ns, 0);
+    EXPECT_EQ(p.on_time(), 1);
+    EXPECT_EQ(p.elapsed_ns, 83'333'332);
+    EXPECT_EQ(p.achieved_millihertz(), 24'000U);
+    EXPECT_NE(p.text().find("2 BUFFER LOADS, 1 ON TIME"), std::string::npos) << p.text();
 }
 
 } // namespace

@@ -9,6 +9,7 @@
 #include "tests/support/pack_tools.h"
 #include "tests/support/test_installation.h"
 
+#include <array>
 #include <gtest/gtest.h>
 
 namespace anim {
@@ -50,15 +51,34 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
     ASSERT_TRUE(r.load.load.has_value()) << r.load.error;
     ASSERT_TRUE(r.mapping.has_value());
     EXPECT_EQ(r.mapping->matched.size(), 10U);
-    ASSERT_EQ(r.frames.size(), 6U);
-    EXPECT_EQ(r.frames[0].sequence, "RUN");
-    EXPECT_EQ(r.frames[1].frame, 8);
-    EXPECT_EQ(r.frames[3].sequence, "WOMRUN");
-    for (const FrameFigures& f : r.frames) {
-        EXPECT_GT(f.generation_ns, 0) << f.sequence << " " << f.frame;
-        EXPECT_GT(f.display.buffer_bytes, 0U);
-        EXPECT_GT(f.display.load_ns, 0);
-        EXPECT_GT(f.display.regeneration_ns, 0);
+    // Each frame's emulated figures. The buffer loads take a microsecond a byte (the 2250
+    // buffer's pace) plus the 64.5 us every load takes; WOMAN's frames are a few vectors longer.
+    struct Shown {
+        std::string sequence;
+        int frame;
+        emu::Ticks generation_ns;
+        std::uint32_t buffer_bytes;
+        emu::Ticks load_ns;
+        emu::Ticks regeneration_ns;
+    };
+    const std::vector<Shown> shown{
+        {"RUN", 1, 34'033'360, 350, 414'500, 1'077'246},
+        {"RUN", 8, 89'451'790, 350, 414'500, 1'106'565},
+        {"RUN", 15, 95'886'030, 350, 414'500, 1'086'933},
+        {"WOMRUN", 1, 34'918'630, 380, 444'500, 1'191'801},
+        {"WOMRUN", 8, 91'353'260, 380, 444'500, 1'222'034},
+        {"WOMRUN", 15, 97'787'500, 382, 446'500, 1'202'401},
+    };
+    ASSERT_EQ(r.frames.size(), shown.size());
+    for (std::size_t i = 0; i < shown.size(); ++i) {
+        const FrameFigures& f = r.frames[i];
+        const Shown& want = shown[i];
+        EXPECT_EQ(f.sequence, want.sequence) << i;
+        EXPECT_EQ(f.frame, want.frame) << i;
+        EXPECT_EQ(f.generation_ns, want.generation_ns) << f.sequence << " " << f.frame;
+        EXPECT_EQ(f.display.buffer_bytes, want.buffer_bytes) << f.sequence << " " << f.frame;
+        EXPECT_EQ(f.display.load_ns, want.load_ns) << f.sequence << " " << f.frame;
+        EXPECT_EQ(f.display.regeneration_ns, want.regeneration_ns) << f.sequence << " " << f.frame;
         EXPECT_FALSE(f.display.flicker); // a few hundred bytes refresh at 40 Hz
     }
     // Picture level with skeletons (R-U3), then the frames, then the FMT12 grid (R-V5).
@@ -67,15 +87,25 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
     EXPECT_EQ(job.faces.labels[2], "RUN FRAME 1");
     EXPECT_EQ(job.faces.labels.back(), "RUN FMT12");
     ASSERT_TRUE(r.grid.has_value());
-    EXPECT_GT(r.grid->buffer_bytes, 6 * r.frames[0].display.buffer_bytes);
+    EXPECT_EQ(r.grid->buffer_bytes, 5'364U); // the six frames small, with their labels
     // R-V2, R-V3: every frame shown was kept on the pack as its buffer load and played back.
     ASSERT_TRUE(r.playback.has_value());
     ASSERT_EQ(r.playback->frames.size(), r.frames.size());
+    // Each frame's read from the pack, and its load: the same as when the frame was shown.
+    const std::array<emu::Ticks, 6> read_ns{40'099'755, 35'525'554, 31'766'423,
+                                            27'192'222, 23'433'091, 18'858'890};
     for (std::size_t i = 0; i < r.frames.size(); ++i) {
+        EXPECT_EQ(r.playback->frames[i].label,
+                  r.frames[i].sequence + " FRAME " + std::to_string(r.frames[i].frame));
         EXPECT_EQ(r.playback->frames[i].bytes, r.frames[i].display.buffer_bytes);
-        EXPECT_GT(r.playback->frames[i].read_ns, 0);
+        EXPECT_EQ(r.playback->frames[i].read_ns, read_ns[i]) << i;
+        EXPECT_EQ(r.playback->frames[i].load_ns, r.frames[i].display.load_ns) << i;
+        EXPECT_EQ(r.playback->frames[i].late_ns, 0) << i;
     }
-    EXPECT_GT(r.playback->on_time(), 0);
+    // Every read and load is within its 41.7 ms: all six on time, six 24ths of a second.
+    EXPECT_EQ(r.playback->on_time(), 6);
+    EXPECT_EQ(r.playback->elapsed_ns, 249'999'996);
+    EXPECT_EQ(r.playback->achieved_millihertz(), 24'000U);
     // The 835 exposed a film frame for every frame shown.
     EXPECT_EQ(r.film.size(), 6U);
     EXPECT_EQ(job.t.machine->plotter().take_frames().size(), 6U);
@@ -89,7 +119,7 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
     EXPECT_NE(paper.find("ARRAY AREA"), std::string::npos);
     // Nothing of the job is left in core but the free area.
     EXPECT_EQ(r.at_end.usage.arrays, 0U) << r.at_end.text;
-    EXPECT_GT(r.busiest.usage.arrays, 16U * 16U);
+    EXPECT_EQ(r.busiest.usage.arrays, 308U); // the most arrays in core at once
 }
 
 // The same inputs give the same figures (deterministic emulated time).
