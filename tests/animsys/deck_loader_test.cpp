@@ -412,16 +412,16 @@ TEST_F(DeckLoaderTest, RI6_TheJobReadsTheReaderAndPrintsTheListing) {
     EXPECT_EQ(job.cards, 349U);
     ASSERT_TRUE(job.load.has_value()) << job.error;
     EXPECT_EQ(job.load->items.size(), 36U);
-    EXPECT_GT(job.reading_ns, 0);
-    EXPECT_GT(job.load->filing_ns, 0);
-    EXPECT_GT(job.cpu_ns, 0);
-    EXPECT_GT(job.load->library_blocks_written, 0U);
+    EXPECT_EQ(job.reading_ns, 21'004'256'750); // 349 cards at the 2540's 60 ms and a little
+    EXPECT_EQ(job.load->filing_ns, 35'594'698'500);
+    EXPECT_EQ(job.cpu_ns, 144'241'500);
+    EXPECT_EQ(job.load->library_blocks_written, 36U); // a block for each item
     const std::string paper = t.paper.str();
     EXPECT_NE(paper.find("M44 LOAD JOB   DECK MANWOMAN"), std::string::npos);
     EXPECT_NE(paper.find("SPIC  MAN"), std::string::npos) << paper;
     EXPECT_NE(paper.find("REFS UPIC MAN.TRUNK, UPIC MAN.NECK"), std::string::npos) << paper;
     EXPECT_NE(paper.find("36 ITEMS STORED"), std::string::npos);
-    EXPECT_GE(job.lines, 39U);
+    EXPECT_EQ(job.lines, 43U); // the heading, a line or more for each item, the total
     // A refused deck is printed and nothing is stored.
     const LoadJobReport again =
         run_load_job(*t.machine, area, lib, test::shipped_deck_images(), "AGAIN");

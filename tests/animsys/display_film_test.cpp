@@ -67,7 +67,7 @@ TEST(FilmOutput, TheFilmFrameHasTheStrokesOfThe2250Picture) {
     EXPECT_EQ(plotted.frame, 1U);
     EXPECT_EQ(plotted.draws, shown.vectors);
     EXPECT_EQ(plotted.clipped, shown.clipped);
-    EXPECT_GT(plotted.cpu_ns, 0);
+    EXPECT_EQ(plotted.cpu_ns, 3'776'490);
     const auto& film = frames[0].strokes;
     ASSERT_EQ(film.size(), screen.size());
     ASSERT_EQ(screen.size(), shown.strokes);

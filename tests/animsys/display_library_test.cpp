@@ -56,7 +56,7 @@ TEST(DisplayLibrary, APolylineIsOnePositioningAndOneAbsoluteVectorAPoint) {
     EXPECT_EQ(c.vectors, 2U);
     EXPECT_EQ(c.moves, 1U);
     const Ticks load = t.library.execute();
-    EXPECT_GT(load, 20 * 1'000); // the buffer takes a byte a microsecond at most
+    EXPECT_EQ(load, 84'500); // 20 bytes at a microsecond a byte, and 64.5 us every load takes
     const RegenerationFigures f = t.library.measure();
     EXPECT_EQ(f.strokes, 2U);
     EXPECT_EQ(f.refresh_period_ns, 25 * ns_per_ms); // the timer order: 40 a second
@@ -97,7 +97,7 @@ TEST(DisplayLibrary, PointsAndTextChangeTheMode) {
     t.library.execute();
     const RegenerationFigures f = t.library.measure();
     EXPECT_EQ(f.characters, 3U);
-    EXPECT_GT(f.strokes, 3U); // a point, the glyphs' strokes, a vector
+    EXPECT_EQ(f.strokes, 19U); // a point, the glyphs' strokes, a vector
 }
 
 TEST(DisplayLibrary, ACountPassStoresAndChargesNothing) {

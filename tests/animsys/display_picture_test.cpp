@@ -83,9 +83,9 @@ TEST(PictureDisplay, RU1AOneLineUpicIsTheExpectedBufferAndStroke) {
     // The 2250's buffer holds the same 16 bytes after the Write channel program.
     const auto device_buffer = t.device.buffer();
     EXPECT_EQ(Bytes(device_buffer.begin(), device_buffer.begin() + 16), Bytes(t.buffer_bytes(16)));
-    EXPECT_GT(r.cpu_ns, 0);
-    EXPECT_GT(r.load_ns, 16 * 1'000);
-    EXPECT_GT(r.regeneration_ns, 0);
+    EXPECT_EQ(r.cpu_ns, 484'920);
+    EXPECT_EQ(r.load_ns, 80'500); // 16 bytes at a microsecond a byte, and 64.5 us every load takes
+    EXPECT_EQ(r.regeneration_ns, 52'140);
     EXPECT_EQ(r.refresh_period_ns, 25 * emu::ns_per_ms);
     EXPECT_EQ(r.refresh_millihertz, 40'000U);
     EXPECT_FALSE(r.flicker);
@@ -268,9 +268,14 @@ TEST(PictureDisplay, RV4TwoThousandLongVectorsFlickerAndTwentyDoNot) {
         EXPECT_EQ(r->flicker, r->refresh_period_ns > t.device.config().flicker_period_ns);
         EXPECT_EQ(r->refresh_period_ns, std::max(r->regeneration_ns, 25 * emu::ns_per_ms));
     }
-    EXPECT_GT(r2000.regeneration_ns, 100 * r20.regeneration_ns / 2);
-    EXPECT_GT(r2000.load_ns, 8'012 * 1'000);
-    EXPECT_GT(r2000.cpu_ns, 50 * r20.cpu_ns);
+    // A hundred times the vectors: 96 times the regeneration, 90 times the CPU time; the loads
+    // are 92 and 8,012 bytes at a microsecond a byte, and 64.5 us each.
+    EXPECT_EQ(r20.regeneration_ns, 1'921'526);
+    EXPECT_EQ(r2000.regeneration_ns, 184'544'846);
+    EXPECT_EQ(r20.load_ns, 156'500);
+    EXPECT_EQ(r2000.load_ns, 8'076'500);
+    EXPECT_EQ(r20.cpu_ns, 3'288'660);
+    EXPECT_EQ(r2000.cpu_ns, 296'249'460);
 }
 
 TEST(PictureDisplay, APictureShownTwiceGivesTheSameBytesAndTimes) {
@@ -302,7 +307,7 @@ TEST(PictureDisplay, TheTitleIsCentredAboveThePictureArea) {
                      static_cast<std::uint8_t>(x), static_cast<std::uint8_t>(y >> 8),
                      static_cast<std::uint8_t>(y), 0x2A, 0x40, 0xC1, 0xC2, 0x2A, 0xFF}));
     EXPECT_EQ(r.characters, 2U);
-    EXPECT_GT(r.strokes, 2U);
+    EXPECT_EQ(r.strokes, 14U); // the strokes of A and B
     for (const auto& s : t.device.last_regeneration().strokes) {
         EXPECT_GT(s.y0, 895); // above the picture area
     }

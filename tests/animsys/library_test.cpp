@@ -467,7 +467,8 @@ TEST_F(LibraryTest, AnItemGoesToTapeAndComesBack_RS7) {
     EXPECT_THROW(lib.put_on_tape({IndexId::spic, "MAN", ""}, 0), ItemInUseError); // REFS 1
     const LibraryCounters before = lib.counters();
     const IndexRow out = lib.put_on_tape({IndexId::upic, "SKY", ""}, 0);
-    EXPECT_GT(lib.counters().tape_blocks_written, before.tape_blocks_written);
+    // HDR1, HDR2, the 9,000 bytes in three blocks of 3,520 at most, EOF1, EOF2.
+    EXPECT_EQ(lib.counters().tape_blocks_written - before.tape_blocks_written, 7U);
     EXPECT_EQ(out.flags, row_on_tape);
     EXPECT_EQ(out.addr, (3u << 16) | 1u); // ANIM03, file 1
     EXPECT_EQ(raw_block("ANIM.UPIC.INDEX", 0)[32 + 13], 0x40);

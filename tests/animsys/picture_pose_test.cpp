@@ -294,7 +294,7 @@ TEST(PictureFrame, RA1RA4SixteenLimbManPosedByRuna) {
     expect_point(t.area, f, "TRUNK", 2, waist.x, waist.y);
     const FrameResult f1 = compute_frame(t.area, *man.spic, *man.runa, 1, "RUN");
     expect_point(t.area, f1, "TRUNK", 2, waist.x, waist.y + 0.15);
-    EXPECT_GT(f.cpu_ns, 0U);
+    EXPECT_EQ(f.cpu_ns, 29'337'230U);
 }
 
 // ---- emulated CPU time ----
@@ -324,7 +324,8 @@ TEST(PictureFrame, CpuTimePerFrameIsPositiveAndProportionalToPoints) {
     const emu::Ticks t20 = frame_time(20);
     const emu::Ticks t40 = frame_time(40);
     const emu::Ticks t60 = frame_time(60);
-    EXPECT_GT(t20, 0U);
+    EXPECT_EQ(t20, 2'915'210U);
+    EXPECT_EQ(t40 - t20, 1'964'700U);
     EXPECT_EQ(t40 - t20, t60 - t40);
     Area t;
     const emu::Model44CostModel& model = t.area.supervisor().cpu().model();

@@ -160,9 +160,12 @@ TEST_F(ConvertTest, RQ4SssOfRunBecomesSpssWithTheSameFrames) {
     EXPECT_EQ(c.base_spic, "MAN");
     EXPECT_EQ(c.frames, 19);
     EXPECT_EQ(c.own_trees, 0);
-    EXPECT_GT(c.compute_cpu_ns, 0);
-    EXPECT_GE(c.elapsed_ns, c.cpu_ns);
-    EXPECT_GT(c.core_peak, 19U * 1000U);
+    // The conversion's emulated figures: 2.0 s of CPU computing the 19 frames, 9.9 s in all with
+    // the pack's I/O, and the most core it held at once.
+    EXPECT_EQ(c.compute_cpu_ns, 1'964'708'460);
+    EXPECT_EQ(c.cpu_ns, 1'974'445'460);
+    EXPECT_EQ(c.elapsed_ns, 9'870'139'290);
+    EXPECT_EQ(c.core_peak, 35'576U);
     EXPECT_NE(c.text().find("19 FRAMES, 0 WITH A TREE OF THEIR OWN"), std::string::npos)
         << c.text();
     EXPECT_EQ(area.usage().in_use, core_before.in_use); // the kept frames are freed again

@@ -138,8 +138,9 @@ TEST(UpicArray, RU4AddingAHingePastTheEstimateKeepsEveryHingeAtItsRow) {
         EXPECT_EQ(upic.point(8 + i).y, -1.0);
     }
     EXPECT_EQ(t.bytes(t.area.address(upic.handle()), 10), (Bytes{0, 10, 0, 10, 0, 6, 0, 3, 0, 0}));
-    // The flesh went from offset 30 to offset 70 (both 2 mod 4): one halfword, then fullwords.
-    EXPECT_GT(t.installation.machine->supervisor().cpu().count(emu::Op::LH), halfword_moves);
+    // The flesh went from offset 30 to offset 70 (both 2 mod 4): halfword and then fullword
+    // moves; the add is charged two LH.
+    EXPECT_EQ(t.installation.machine->supervisor().cpu().count(emu::Op::LH) - halfword_moves, 2U);
 }
 
 TEST(UpicArray, RS8DeletingAHingeIsRefused) {

@@ -75,7 +75,8 @@ TEST_F(WorkDatasetTest, RU4AGrowWithNoRoomInCoreGoesThroughANIMWORK) {
     // 60,024 bytes and the length word: 18 blocks of 3520 written, and read back.
     EXPECT_EQ(work.blocks_written(), 18U);
     EXPECT_EQ(work.blocks_read(), 18U);
-    EXPECT_GT(t.machine->loop().now(), before); // the channel programs took emulated time
+    // The channel programs' time for the 18 blocks out and back.
+    EXPECT_EQ(t.machine->loop().now() - before, 39'222'743'690);
 }
 
 TEST_F(WorkDatasetTest, ASecondSpillRewritesTheBlocksInPlace) {

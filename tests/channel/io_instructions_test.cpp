@@ -544,7 +544,7 @@ TEST(ChannelSnapshot, RestoringMidRunGivesTheSameCswsAndTimesAsAStraightRun) {
     load_workload(straight);
     const Outcome want = finish(straight);
     const std::uint64_t events = straight.loop.events_fired();
-    ASSERT_GT(events, 10u);
+    ASSERT_EQ(events, 17u); // the workload's events, each a point to restore at
 
     for (std::uint64_t n = 0; n <= events; ++n) {
         SCOPED_TRACE(n);

@@ -52,8 +52,8 @@ void build(emu::dasd::VolumeStore& store) {
     emu::dasd::Volume::init(store, "ANIM01", "M44");
     emu::dasd::Volume volume(store);
     volume.set_today(emu::dasd::DasdDate{.year = 1972, .day = 100});
-    volume.put_sequential("ANIM.UPIC.LIB", emu::dasd::DatasetAttributes{}, emu::dasd::SpaceRequest{},
-                          blocks_of(5, 3));
+    volume.put_sequential("ANIM.UPIC.LIB", emu::dasd::DatasetAttributes{},
+                          emu::dasd::SpaceRequest{}, blocks_of(5, 3));
 }
 
 // The same, offline on the pack image.
@@ -76,9 +76,9 @@ TEST_F(ChannelVolumeStoreTest, OnlineAndOfflineBuildTheSamePack) {
     build(online);
     online.sync();
     const Ticks took = m.supervisor().now() - before;
-    EXPECT_GT(online.programs(), 0u);
-    // Every program waits for the disk: at least a seek or a part of a revolution each.
-    EXPECT_GT(took, online.programs() * 1'000'000u);
+    EXPECT_EQ(online.programs(), 400u);
+    // Every program waits for the disk, a seek or a part of a revolution: 44.6 ms each.
+    EXPECT_EQ(took, 17'849'733'795u);
     m.disk(0).unmount();
 
     dev::CkdImage a = dev::CkdImage::open(offline_path, dev::CkdImage::Access::read_only);

@@ -50,15 +50,15 @@ std::vector<emu::dasd::Bytes> blocks_of(int n, std::uint16_t size) {
 
 TEST_F(DatasetServicesTest, MountReadsTheVolumeLabelThroughTheChannel) {
     EXPECT_EQ(services.volumes(), std::vector<std::string>{"ANIM01"});
-    EXPECT_GT(t.machine->supervisor().counters().io_requests, 0u);
+    EXPECT_EQ(t.machine->supervisor().counters().io_requests, 6u); // the labels and the VTOC
 }
 
 TEST_F(DatasetServicesTest, BlocksAreReadOneChannelProgramEach) {
     // 800-byte blocks: 7 a 2314 track, so block 9 is the third record of the second track.
     const emu::dasd::DatasetAttributes fb{.dsorg = emu::dasd::dsorg_ps,
-                                     .recfm = emu::dasd::recfm_f | emu::dasd::recfm_blocked,
-                                     .lrecl = 80,
-                                     .blksize = 800};
+                                          .recfm = emu::dasd::recfm_f | emu::dasd::recfm_blocked,
+                                          .lrecl = 80,
+                                          .blksize = 800};
     services.put(0, "ANIM.SEQ.LIB", fb, {}, blocks_of(12, 800));
     const DatasetHandle h = services.open("ANIM.SEQ.LIB");
     EXPECT_EQ(services.blocks(h), 12u);
@@ -68,8 +68,7 @@ TEST_F(DatasetServicesTest, BlocksAreReadOneChannelProgramEach) {
     EXPECT_EQ(t.machine->supervisor().counters().io_requests, requests + 1);
     // A seek and some rotation: never more than the longest seek plus two turns.
     const Ticks took = t.machine->supervisor().now() - before;
-    EXPECT_GT(took, 0u);
-    EXPECT_LT(took, 130 * ns_per_ms + 50 * ns_per_ms);
+    EXPECT_EQ(took, 35'503'785u);
     EXPECT_EQ(services.read_block(h, 0), emu::dasd::Bytes(800, 0x40));
     EXPECT_EQ(services.read_block(h, 11), emu::dasd::Bytes(800, 0x4B));
 }
@@ -110,7 +109,8 @@ TEST_F(DatasetServicesTest, AnOpenDatasetCannotBeDeleted) {
 }
 
 TEST_F(DatasetServicesTest, ExtendAddsAnExtent) {
-    const emu::dasd::SpaceRequest space{.unit = emu::dasd::SpaceUnit::tracks, .primary = 1, .secondary = 2};
+    const emu::dasd::SpaceRequest space{
+        .unit = emu::dasd::SpaceUnit::tracks, .primary = 1, .secondary = 2};
     const auto before =
         services.put(0, "ANIM.CIT.LIB", emu::dasd::DatasetAttributes{}, space, blocks_of(1, 3'520));
     const auto after = services.extend("ANIM.CIT.LIB");
@@ -121,17 +121,23 @@ TEST_F(DatasetServicesTest, ExtendAddsAnExtent) {
 TEST_F(DatasetServicesTest, AppendedBlocksFollowTheLastAndExtendTheDataset) {
     // One track holds two 3520-byte blocks; the EOF then needs the next track, so the second
     // block already takes the secondary extent.
-    const emu::dasd::SpaceRequest space{.unit = emu::dasd::SpaceUnit::tracks, .primary = 1, .secondary = 2};
-    const emu::dasd::DatasetAttributes f{
-        .dsorg = emu::dasd::dsorg_ps, .recfm = emu::dasd::recfm_f, .lrecl = 3'520, .blksize = 3'520};
+    const emu::dasd::SpaceRequest space{
+        .unit = emu::dasd::SpaceUnit::tracks, .primary = 1, .secondary = 2};
+    const emu::dasd::DatasetAttributes f{.dsorg = emu::dasd::dsorg_ps,
+                                         .recfm = emu::dasd::recfm_f,
+                                         .lrecl = 3'520,
+                                         .blksize = 3'520};
     services.allocate(0, "ANIM.UPIC.LIB", f, space);
     DatasetHandle h = services.open("ANIM.UPIC.LIB");
     EXPECT_EQ(services.blocks(h), 0u);
     EXPECT_EQ(services.append_block(h, emu::dasd::Bytes(3'520, 0xC1)), 0u);
     EXPECT_EQ(services.tracks(h), 1u);
     const auto requests = t.machine->supervisor().counters().io_requests;
-    EXPECT_EQ(services.append_blocks(h, {emu::dasd::Bytes(3'520, 0xC2), emu::dasd::Bytes(3'520, 0xC3)}), 1u);
-    EXPECT_GT(t.machine->supervisor().counters().io_requests, requests); // channel programs
+    EXPECT_EQ(
+        services.append_blocks(h, {emu::dasd::Bytes(3'520, 0xC2), emu::dasd::Bytes(3'520, 0xC3)}),
+        1u);
+    // Channel programs, the secondary extent's allocation through the VTOC included.
+    EXPECT_EQ(t.machine->supervisor().counters().io_requests - requests, 376u);
     EXPECT_EQ(services.blocks(h), 3u);
     EXPECT_EQ(services.tracks(h), 3u); // the secondary extent of 2 tracks
     EXPECT_EQ(services.read_block(h, 2), emu::dasd::Bytes(3'520, 0xC3));
@@ -164,9 +170,9 @@ TEST_F(DatasetServicesTest, AppendedBlocksFollowTheLastAndExtendTheDataset) {
 
 TEST_F(DatasetServicesTest, AppendingToAnFbIndexKeepsTheChainWhole) {
     const emu::dasd::DatasetAttributes fb{.dsorg = emu::dasd::dsorg_ps,
-                                     .recfm = emu::dasd::recfm_f | emu::dasd::recfm_blocked,
-                                     .lrecl = 32,
-                                     .blksize = 3'520};
+                                          .recfm = emu::dasd::recfm_f | emu::dasd::recfm_blocked,
+                                          .lrecl = 32,
+                                          .blksize = 3'520};
     services.allocate(0, "ANIM.SEQ.INDEX", fb,
                       {.unit = emu::dasd::SpaceUnit::tracks, .primary = 2, .secondary = 1});
     const DatasetHandle h = services.open("ANIM.SEQ.INDEX");

@@ -42,14 +42,13 @@ TEST_F(PackSegmentLibraryTest, RO3SegmentsLoadFromThePackIntoTheOverlayArea) {
     overlays.use_library(library);
 
     const Ticks pose_ns = overlays.enter(pose);
-    EXPECT_GT(pose_ns, 0);
+    // Two tracks: within two revolutions of latency and two reads (25 ms a revolution).
+    EXPECT_EQ(pose_ns, 37'080'715);
     // The overlay supervisor checks every byte it finds in the area against the segment.
     EXPECT_EQ(overlays.in_core(), pose);
-    // Two tracks: at most two revolutions of latency and two reads (25 ms a revolution).
-    EXPECT_LT(pose_ns, 120'000'000);
     EXPECT_EQ(overlays.enter(pose), 0); // already in core
     const Ticks graf_ns = overlays.enter(graf);
-    EXPECT_GT(graf_ns, 0);
+    EXPECT_EQ(graf_ns, 12'884'035); // one block, read on from where POSE left the arm
     EXPECT_EQ(overlays.stats(graf).loads, 1U);
     // Leaving and re-entering reads the segment again.
     overlays.enter(pose);

@@ -37,8 +37,9 @@ TEST(Timing2314, AverageSeekOverRandomPairsIsAbout60Ms) {
         }
     }
     const emu::Ticks average = total / pairs;
-    EXPECT_GT(average, 59'000'000U);
-    EXPECT_LT(average, 61'000'000U);
+    // The mean distance of distinct pairs is (200 + 1) / 3 = 67 cylinders, and the linear
+    // seek of 67 is 25 + 66 x 105 / 198 = 60 ms; each pair's time rounds down, so 1 ns short.
+    EXPECT_EQ(average, 59'999'999U);
 }
 
 class Disk2314Timing : public test::DiskChannel {

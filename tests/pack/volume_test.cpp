@@ -185,7 +185,7 @@ TEST(Volume, PartitionedMembersAddReplaceListRead) {
         volume.put_member("ANIM.LIB", "M" + std::to_string(100 + i), blocks_of(1, 800, 5));
     }
     EXPECT_EQ(volume.members("ANIM.LIB").size(), 63u);
-    EXPECT_GT(volume.find("ANIM.LIB")->extents.size(), 1u);
+    EXPECT_EQ(volume.find("ANIM.LIB")->extents.size(), 3u); // the primary and two secondaries
     EXPECT_EQ(volume.read_member("ANIM.LIB", "M159"), blocks_of(1, 800, 5));
     expect_accepted(image);
     EXPECT_THROW(volume.read_member("ANIM.LIB", "NOSUCH"), emu::InputError);

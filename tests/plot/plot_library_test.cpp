@@ -2,9 +2,9 @@
 // tape off line, the golden frames of the known plot, the emulated time of a known plot, and
 // `m44 plot`.
 #include "devices/plotter_835/plot_controller.h"
+#include "emulator/plotting/symbol_font.h"
 #include "frontend/cmd_plot.h"
 #include "frontend/film/film_writer.h"
-#include "emulator/plotting/symbol_font.h"
 #include "tests/plot/plot_rig.h"
 
 #include <cstdlib>
@@ -51,14 +51,14 @@ TEST(CalCompLibrary, OnLineAndOffLineGiveTheSameFilm) {
         EXPECT_EQ(off_line[i].strokes, on_line[i].strokes) << "frame " << i + 1;
         EXPECT_EQ(off_line[i].exposure_ns, on_line[i].exposure_ns);
     }
-    EXPECT_GT(controller.blocks_read(), 1u); // 400-byte buffers: several blocks
+    EXPECT_EQ(controller.blocks_read(), 4u); // 400-byte buffers: several blocks
 }
 
 TEST(CalCompLibrary, KnownPlotFramesHoldWhatWasDrawn) {
     const auto frames = on_line_film();
     ASSERT_EQ(frames.size(), 3u);
     EXPECT_EQ(frames[0].number, 1u);
-    EXPECT_GT(frames[0].strokes.size(), 100u); // lines, text, symbols, numbers
+    EXPECT_EQ(frames[0].strokes.size(), 161u); // lines, text, symbols, numbers
     // The border's first side: (0.5, 2.0) to (9.7, 2.0) inches = 200,800 to 3880,800 units.
     EXPECT_EQ(frames[0].strokes[0], (dev::FilmStroke{50, 200, 970, 200, 3}));
     // The factor 0.5 line: from the new origin (2, 3) + (0, 0) to (2, 3) + (1, 0).
@@ -108,10 +108,9 @@ TEST(CalCompLibrary, EmulatedTimeOfAKnownPlot) {
     EXPECT_EQ(p.counters().records, 4u);
     EXPECT_EQ(p.counters().buffers_shipped, 1u);
     // The request waits for the 12 bytes through the channel and the plotting.
-    EXPECT_GE(p.counters().io_wait_ns, plotting);
-    EXPECT_LT(p.counters().io_wait_ns, plotting + 200 * emu::ns_per_us);
-    EXPECT_GT(rig.supervisor().cpu().total_ns(), cpu_before);
-    EXPECT_GE(rig.supervisor().cpu().count(emu::Op::ME), 8u);
+    EXPECT_EQ(p.counters().io_wait_ns, plotting + 107'250);
+    EXPECT_EQ(rig.supervisor().cpu().total_ns() - cpu_before, 699'690);
+    EXPECT_EQ(rig.supervisor().cpu().count(emu::Op::ME), 16u);
     EXPECT_FALSE(p.open());
     EXPECT_THROW(p.plot(1, 1, 2), std::logic_error);
 }

@@ -33,12 +33,11 @@ TEST(ListJob, RunsAtTheReadersPaceWhilePrintingOverlaps) {
     const ListJobReport r = run_list_job(*t.machine, deck_of(20), "T20");
     ASSERT_EQ(r.cards, 20u);
     // The heading (one print cycle), then 20 reads at 60 ms with the prints hidden under them,
-    // then the last line's print cycle: well under the 20 x (60 + 54.5) ms of reading and
-    // printing in turn.
+    // then the last line's print cycle, and 11.5 ms more: well under the 20 x (60 + 54.5) ms of
+    // reading and printing in turn.
     const Ticks print_ns = dev::Printer1403::print_cycle_ns;
-    EXPECT_GE(r.listing_ns, 20 * 60 * ns_per_ms + 2 * print_ns);
-    EXPECT_LT(r.listing_ns, 20 * 60 * ns_per_ms + 2 * print_ns + 20 * ns_per_ms);
-    EXPECT_GT(r.cpu_ns, 0u);
+    EXPECT_EQ(r.listing_ns, 20 * 60 * ns_per_ms + 2 * print_ns + 11'481'972);
+    EXPECT_EQ(r.cpu_ns, 7'546'000u);
     EXPECT_LT(r.cpu_ns, r.elapsed_ns);
 }
 

@@ -109,8 +109,8 @@ TEST(Supervisor, ComputingOverlapsIo) {
     s.charge(Op::AE, 10'000); // 38.1 ms of floating adds while the card moves
     const IoResult r = s.wait(id);
     ASSERT_TRUE(r.ok());
-    EXPECT_LT(s.now() - start, 61 * ns_per_ms); // not 60 + 38
-    EXPECT_GT(s.counters().wait_ns, 0u);
+    EXPECT_EQ(s.now() - start, 60'099'250u);      // the card's 60 ms, not 60 + 38
+    EXPECT_EQ(s.counters().wait_ns, 21'900'000u); // what is left of it after the adds
 }
 
 TEST(Supervisor, IntervalTimerCountsThreeHundredthsInBit23) {
@@ -119,7 +119,7 @@ TEST(Supervisor, IntervalTimerCountsThreeHundredthsInBit23) {
     s.set_timer(10 * ns_per_ms);
     EXPECT_EQ(s.timer_word(), 768); // 10 ms = 3 three-hundredths = 3 x 256 units
     s.charge(Op::L, 5'000);         // 8.75 ms
-    EXPECT_GT(s.timer_word(), 0);
+    EXPECT_EQ(s.timer_word(), 96);  // 1.25 ms left = 96 units of 1/76,800 s
     EXPECT_FALSE(s.timer_expired());
     s.charge(Op::L, 1'000); // past 10 ms
     EXPECT_TRUE(s.timer_expired());
