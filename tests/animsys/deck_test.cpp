@@ -766,10 +766,11 @@ TEST(Deck, RI6ShippedManWomanDeckParses) {
     EXPECT_EQ(deck.sequences[0].p, 3);
 }
 
-// The drawings: inside the picture area, about 6 inches tall, and every son's pivot on the
+// The drawings: inside the picture area, 5.95 and 5.67 inches tall, and every son's pivot on the
 // father's hinge it names (R-S2), so that the figures are joined as stored.
 TEST(Deck, RI6ShippedFiguresAreJoinedAtTheirHinges) {
     const Deck deck = test::shipped_deck();
+    ASSERT_EQ(deck.spics.size(), 2U); // MAN and WOMAN, each checked below
     for (const SpicItem& spic : deck.spics) {
         double top = -100.0, bottom = 100.0;
         for (const SpicNode& node : spic.nodes) {
@@ -791,8 +792,9 @@ TEST(Deck, RI6ShippedFiguresAreJoinedAtTheirHinges) {
             EXPECT_EQ(u.hinges[0].x.value, father.hinges[row].x.value) << node.b;
             EXPECT_EQ(u.hinges[0].y.value, father.hinges[row].y.value) << node.b;
         }
-        EXPECT_GT(top - bottom, 5.5) << spic.name;
-        EXPECT_LT(top - bottom, 6.5) << spic.name;
+        // The lowest points at y -3 for both, the highest at 2.95 (MAN) and 2.67 (WOMAN).
+        EXPECT_DOUBLE_EQ(bottom, -3.0) << spic.name;
+        EXPECT_DOUBLE_EQ(top, spic.name == "MAN" ? 2.95 : 2.67) << spic.name;
     }
 }
 

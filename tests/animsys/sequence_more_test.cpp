@@ -219,9 +219,8 @@ TEST_F(MoreFramesTest, RQ3SsrpTakeBranchYBit) {
         EXPECT_NEAR(point(*f, "LUPARM", 2).y, point(*f, "TRUNK", 4).y, hfp);
     }
     // WOMAN's branch, as she stands (not RUN's pose): her hand hangs where her arm puts it.
-    EXPECT_GT(std::abs(point(b, "LHAND", 5).x - point(r, "LHAND", 5).x) +
-                  std::abs(point(b, "LHAND", 5).y - point(r, "LHAND", 5).y),
-              0.01);
+    EXPECT_NEAR(point(b, "LHAND", 5).x - point(r, "LHAND", 5).x, -0.592409, hfp);
+    EXPECT_NEAR(point(b, "LHAND", 5).y - point(r, "LHAND", 5).y, -0.308247, hfp);
     for (const SequenceFrame* f : {&n, &b, &r}) {
         free_picture(area, f->picture);
     }

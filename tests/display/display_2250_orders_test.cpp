@@ -235,8 +235,7 @@ TEST(Display2250Orders, BranchLoopWithoutTimerEndsByTimeoutAndGoesOn) {
     const auto& r = rig.display.last_regeneration();
     EXPECT_TRUE(r.report.ended_by_timeout);
     EXPECT_EQ(r.report.ended_by, RegenerationEnd::timeout);
-    EXPECT_LE(r.report.regeneration_ns, rig.display.config().pass_limit_ns);
-    EXPECT_GT(r.report.regeneration_ns, rig.display.config().pass_limit_ns - 10'000);
+    EXPECT_EQ(r.report.regeneration_ns, rig.display.config().pass_limit_ns); // cut off at the limit
     EXPECT_TRUE(r.report.flicker);
     EXPECT_TRUE(rig.display.regenerating()); // the hardware keeps looping
 }

@@ -15,8 +15,7 @@ TEST(Overlay, RO3SegmentIsReadIntoTheOverlayAreaOnFirstEntry) {
     const SegmentId upic = o.declare("UPICOPS", 800); // ten cards
     const Ticks took = o.enter(upic);
     // Ten 60 ms card cycles, command-chained.
-    EXPECT_GE(took, 600 * ns_per_ms);
-    EXPECT_LT(took, 601 * ns_per_ms);
+    EXPECT_EQ(took, 600 * ns_per_ms + 117'250); // and the supervisor's instructions
     const SegmentImage image = make_segment_image("UPICOPS", 800);
     const auto core = m.storage().view(o.overlay_origin(), 800);
     EXPECT_TRUE(std::equal(core.begin(), core.end(), image.bytes.begin()));
@@ -55,8 +54,7 @@ TEST(Overlay, LoadTimeGrowsByOneCardCycle) {
     OverlaySupervisor& o = t.machine->overlays();
     const Ticks one = o.enter(o.declare("ONE", 80));
     const Ticks two = o.enter(o.declare("TWO", 81));
-    EXPECT_GE(two - one, 60 * ns_per_ms - 100 * ns_per_us);
-    EXPECT_LE(two - one, 60 * ns_per_ms + 100 * ns_per_us);
+    EXPECT_EQ(two - one, 60 * ns_per_ms + 2'000); // a card cycle and one more CCW chained
 }
 
 TEST(Overlay, SegmentLargerThanTheAreaIsRefused) {

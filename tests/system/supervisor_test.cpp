@@ -45,8 +45,7 @@ TEST(Supervisor, ExecuteReadsACardIntoCoreAtTheReadersRate) {
     EXPECT_EQ(from_ebcdic_to_utf8(m.storage().view(buffer, 11)), "HELLO, 1972");
     EXPECT_EQ(m.storage().load_u8(buffer + 79), 0x40); // padded with EBCDIC blanks
     // One 60 ms feed cycle, plus the supervisor's own instructions.
-    EXPECT_GE(r.elapsed_ns(), 60 * ns_per_ms);
-    EXPECT_LT(r.elapsed_ns(), 61 * ns_per_ms);
+    EXPECT_EQ(r.elapsed_ns(), 60 * ns_per_ms + 58'500);
 }
 
 TEST(Supervisor, UnitCheckIsFollowedBySense) {

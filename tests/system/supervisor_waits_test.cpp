@@ -45,10 +45,9 @@ TEST(SupervisorWaits, APendingInterruptionIsTakenBeforeTheSioIsTriedAgain) {
     const IoResult r = rig.supervisor->wait(second);
     EXPECT_TRUE(r.ok()) << r.describe();
     // It waited for the stray device end (taken as unsolicited status), then started.
-    EXPECT_GE(rig.loop.now(), first_done + 1'000'000);
-    EXPECT_LT(rig.loop.now(), first_done + 1'200'000);
+    EXPECT_EQ(rig.loop.now(), first_done + 1'000'000 + 99'250);
     EXPECT_TRUE(rig.supervisor->take_unsolicited().has_value());
-    EXPECT_LE(rig.supervisor->counters().busy_retries, 2u);
+    EXPECT_EQ(rig.supervisor->counters().busy_retries, 1u); // the one SIO that found it pending
 }
 
 TEST(SupervisorWaits, SenseGoesAheadOfARequestQueuedForTheDevice) {
