@@ -10,32 +10,18 @@
 #include "animsys/sequence/convert.h"
 #include "animsys/sequence/sequence_frames.h"
 #include "emulator/core/error.h"
-#include "emulator/core/host_file.h"
 #include "emulator/dasd/image_volume_store.h"
 #include "tests/support/host_tools.h"
 #include "tests/support/pack_tools.h"
+#include "tests/support/shipped_deck.h"
 #include "tests/support/test_installation.h"
 
 #include <algorithm>
 #include <filesystem>
 #include <gtest/gtest.h>
-#include <source_location>
 
 namespace anim {
 namespace {
-
-batch::Deck shipped() {
-    const std::filesystem::path here = std::source_location::current().file_name();
-    const std::filesystem::path deck =
-        here.parent_path().parent_path().parent_path() / "tapes" / "decks" / "manwoman.deck";
-    const std::vector<dev::CardImage> images =
-        dev::parse_deck(emu::read_host_file(deck, "deck"), "manwoman.deck");
-    std::vector<batch::Card> cards;
-    for (std::size_t k = 0; k < images.size(); ++k) {
-        cards.push_back(batch::card_from_image(static_cast<int>(k + 1), images[k]));
-    }
-    return batch::parse_deck(cards);
-}
 
 // One frame as its bytes in core: for each part, its B and rows 1..NU of its UPIC array.
 using FrameBytes = std::vector<std::pair<std::string, Bytes>>;
@@ -48,7 +34,7 @@ protected:
         t.machine->disk(0).mount(dev::CkdImage::open(pack));
         services.mount(0);
         lib.format(LibrarySpace{.library_tracks = 20, .library_secondary = 20});
-        (void)batch::load_deck(*t.machine, area, lib, shipped());
+        (void)batch::load_deck(*t.machine, area, lib, test::shipped_deck());
         area.compact();
     }
 
@@ -174,9 +160,12 @@ TEST_F(ConvertTest, RQ4SssOfRunBecomesSpssWithTheSameFrames) {
     EXPECT_EQ(c.base_spic, "MAN");
     EXPECT_EQ(c.frames, 19);
     EXPECT_EQ(c.own_trees, 0);
-    EXPECT_GT(c.compute_cpu_ns, 0);
-    EXPECT_GE(c.elapsed_ns, c.cpu_ns);
-    EXPECT_GT(c.core_peak, 19U * 1000U);
+    // The conversion's emulated figures: 2.0 s of CPU computing the 19 frames, 9.9 s in all with
+    // the pack's I/O, and the most core it held at once.
+    EXPECT_EQ(c.compute_cpu_ns, 1'964'708'460);
+    EXPECT_EQ(c.cpu_ns, 1'974'445'460);
+    EXPECT_EQ(c.elapsed_ns, 9'870'139'290);
+    EXPECT_EQ(c.core_peak, 35'576U);
     EXPECT_NE(c.text().find("19 FRAMES, 0 WITH A TREE OF THEIR OWN"), std::string::npos)
         << c.text();
     EXPECT_EQ(area.usage().in_use, core_before.in_use); // the kept frames are freed again
