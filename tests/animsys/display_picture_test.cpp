@@ -92,6 +92,23 @@ TEST(PictureDisplay, RU1AOneLineUpicIsTheExpectedBufferAndStroke) {
     EXPECT_NE(r.text().find("16 of 8192 bytes"), std::string::npos);
 }
 
+// R-S9: line thickness and texture are ignored. An intensity above 1 (kept in the halfword for
+// line quality, layouts.md section 2) is stored as given and draws the very list a 1 draws.
+TEST(PictureDisplay, RS9LineQualityIsKeptButTheBeamIsOnlyOnOrOff) {
+    Rig t;
+    UpicArray thick = UpicArray::create(t.area, "", "THICK", 2, 1);
+    thick.add_point({.x = -1.0, .y = 0.0, .intensity = 0});
+    const int end = thick.add_point({.x = 1.0, .y = 0.5, .intensity = 32'767});
+    EXPECT_EQ(thick.point(end).intensity, 32'767);
+    const PictureReport r = t.display.show({.name = "THICK", .upics = {thick.handle()}});
+    // The bytes of the one-line UPIC of RU1AOneLineUpicIsTheExpectedBufferAndStroke.
+    EXPECT_EQ(t.buffer_bytes(16), (Bytes{0x2A, 0x82, 0x2A, 0x02, 0x46, 0xA9, 0x07, 0xFE, 0x09, 0x53,
+                                         0x08, 0xA9, 0x2A, 0xFF, 0x00, 0x00}));
+    EXPECT_EQ(r.buffer_bytes, 16U);
+    EXPECT_EQ(r.vectors, 1U);
+    EXPECT_EQ(r.strokes, 1U);
+}
+
 TEST(PictureDisplay, TheBufferIsAnIoBufferBlockOfTheArrayArea) {
     Rig t;
     EXPECT_EQ(t.area.kind(t.display.buffer()), ArrayKind::io_buffer);

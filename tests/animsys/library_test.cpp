@@ -297,6 +297,37 @@ TEST_F(LibraryTest, AFreedRowJoinsTheFreeChainAndIsReused) {
     EXPECT_EQ(lib.fetch(IndexId::cc, "TCCC"), pattern(64, 3));
 }
 
+// R-C4: the control-curve libraries of fig 3.1, one index ANIM.CC.INDEX over two datasets:
+// TCCs (KIND 1) and ACCs (KIND 2) in ANIM.TCC.LIB, RCCs (3) and SCCs (4) in ANIM.RSCC.LIB, each
+// appended at its own library's high-water mark (layouts.md sections 9 and 12).
+TEST_F(LibraryTest, ControlCurvesGoToTheLibraryOfTheirKind_RC4) {
+    const Bytes tcc = pattern(64, 1);
+    const Bytes acc = pattern(48, 2);
+    const Bytes rcc = pattern(40, 3);
+    const Bytes scc = pattern(24, 4);
+    EXPECT_EQ(lib.store(StoreRequest{.index = IndexId::cc, .kind = 0x01, .name = "PATH"}, tcc).addr,
+              0u);
+    EXPECT_EQ(lib.store(StoreRequest{.index = IndexId::cc, .kind = 0x03, .name = "TURN"}, rcc).addr,
+              0u);
+    EXPECT_EQ(
+        lib.store(StoreRequest{.index = IndexId::cc, .kind = 0x02, .name = "STEER"}, acc).addr,
+        64u);
+    EXPECT_EQ(lib.store(StoreRequest{.index = IndexId::cc, .kind = 0x04, .name = "GROW"}, scc).addr,
+              40u);
+    const ControlRow c = lib.control(IndexId::cc);
+    EXPECT_EQ(c.rows, 5u);
+    EXPECT_EQ(c.high_water1, 64u + 48u); // ANIM.TCC.LIB
+    EXPECT_EQ(c.high_water2, 40u + 24u); // ANIM.RSCC.LIB
+    const Bytes tcc_lib = raw_block("ANIM.TCC.LIB", 0);
+    EXPECT_EQ(Bytes(tcc_lib.begin(), tcc_lib.begin() + 64), tcc);
+    EXPECT_EQ(Bytes(tcc_lib.begin() + 64, tcc_lib.begin() + 112), acc);
+    const Bytes rscc_lib = raw_block("ANIM.RSCC.LIB", 0);
+    EXPECT_EQ(Bytes(rscc_lib.begin(), rscc_lib.begin() + 40), rcc);
+    EXPECT_EQ(Bytes(rscc_lib.begin() + 40, rscc_lib.begin() + 64), scc);
+    EXPECT_EQ(lib.fetch(IndexId::cc, "STEER"), acc);
+    EXPECT_EQ(lib.fetch(IndexId::cc, "GROW"), scc);
+}
+
 // R-S7: COPY then modify; the copy uses what the original uses.
 TEST_F(LibraryTest, CopyMakesAnIndependentItemSharingItsReferences_RS7) {
     lib.store(StoreRequest{.index = IndexId::upic, .name = "MAN", .name2 = "ARM"}, pattern(90, 5));
