@@ -81,6 +81,19 @@ add_test(NAME tapes.demo_card_images
   COMMAND ${CMAKE_COMMAND} -DFILE=${PROJECT_BINARY_DIR}/tapes/demo.cards -DBYTES=1840
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_size.cmake)
 set_tests_properties(tapes.demo_card_images PROPERTIES LABELS cli)
+# docs/requirements.md: every test and path a row names exists (the map cannot go stale).
+add_test(NAME docs.requirements_map
+  COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/requirements.md
+          -DROOT=${PROJECT_SOURCE_DIR} -DCTEST=${CMAKE_CTEST_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_requirements.cmake)
+set_tests_properties(docs.requirements_map PROPERTIES LABELS docs)
+# The checker itself: a map naming a test and a path that do not exist is refused, by row.
+add_test(NAME docs.requirements_map_refuses_a_missing_test
+  COMMAND ${CMAKE_COMMAND} -DDOC=${CMAKE_CURRENT_SOURCE_DIR}/data/requirements_stale.md
+          -DROOT=${PROJECT_SOURCE_DIR} -DCTEST=${CMAKE_CTEST_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_requirements.cmake)
+set_tests_properties(docs.requirements_map_refuses_a_missing_test PROPERTIES LABELS docs
+  PASS_REGULAR_EXPRESSION "R-Z1: `NoSuchSuite.RZ1NoSuchCase` is no test CTest knows.*R-Z2: the path animsys/no_such_folder/no_such_file does not exist.*R-Z3: `Hfp.ShortOneIs41100000` is not defined in tests/unit/ebcdic_test.cpp.*R-Z4: state")
 
 find_package(benchmark CONFIG REQUIRED)
 add_executable(m44_bench bench/channel_bench.cpp bench/scheduler_bench.cpp
