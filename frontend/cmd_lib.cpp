@@ -1,6 +1,6 @@
 // `m44 lib`: format, ls and dump of the animation libraries on a 2314 pack image; see
 // cmd_lib.h. The lists follow the library screens of the thesis's appendix A (FMT3 UPIC.LIB,
-// FMT7 SPIC.LIB, FMT11 SEQ.LIB, FMT15 SCN.LIB, FMT20 FLM.LIB; shared/spec/FORMATS.md) as far as
+// FMT7 SPIC.LIB, FMT11 SEQ.LIB, FMT15 SCN.LIB, FMT20 FLM.LIB; docs/layouts.md section 12) as far as
 // their columns go, and add what a librarian needs: the index row (ROW), REFS (R-S7, R-F4), LEN,
 // ADDR (relative block / offset, docs/layouts.md section 12) and the on-tape flag (section 11).
 // Every block is read by channel program through the dataset services of an emulated

@@ -1,6 +1,6 @@
 // `m44 lib`: the librarian's view of the animation system's libraries on a 2314 pack (thesis
 // fig 3.1, R-F3; the library lists of the 2250 screens FMT3, FMT7, FMT11, FMT15 and FMT20,
-// shared/spec/FORMATS.md), for people. Every pack access goes through an emulated
+// docs/layouts.md section 12), for people. Every pack access goes through an emulated
 // installation: the image is mounted on drive 0 of the 2314, the supervisor's dataset
 // services run the channel programs and anim::Libraries reads the indexes and items
 // (docs/layouts.md sections 11 and 12). `dump` decodes an item row by row (layouts.md sections

@@ -64,7 +64,7 @@ const char* curve_word(std::uint8_t kind) {
     return kind < words.size() ? words[kind] : "?";
 }
 
-// R-Q3's interpolation factor (SEED-DIGEST): IF > 0 inserts IF frames between each adjacent
+// R-Q3's interpolation factor (docs/sequences.md): IF > 0 inserts IF frames between each adjacent
 // pair; 0 or -1 none; -n takes every nth frame.
 int with_interpolation(int frames, int factor) {
     if (frames <= 0) {

@@ -1,7 +1,7 @@
 // Phase 2 of the R-I6 LOAD job (deck_loader.h): each item of a parsed deck (docs/batch-input.md)
 // built in emulated core through its view (docs/layouts.md sections 2-10: UpicArray, SpicArray,
 // AngleTable, SequenceTable, ActivityTable, CameraTable, ControlPathCurve, RotationScaleCurve,
-// FilmTable), values rounded to short HFP as the views store card input (section 0, ERRATA 1),
+// FilmTable), values rounded to short HFP as the views store card input (section 0),
 // and its library form taken (item_bytes). This file sees only animsys/core; the libraries are
 // deck_loader.cpp's, since film_table.h and index_rows.h each define anim::LibraryAddress.
 #include "animsys/batch/deck_loader.h"

@@ -1,5 +1,5 @@
 // The angle table in core: thesis fig 3.11 and l. 2645-2829 (R-A1, R-A2), docs/layouts.md
-// section 4. Values are short HFP rounded, as typed input is (layouts.md section 0, ERRATA 1);
+// section 4. Values are short HFP rounded, as typed input is (layouts.md section 0);
 // every value sits on a fullword boundary (8-byte header, rows of 8 + 4 NKA bytes), so it is
 // fetched and stored as one fullword. A new key frame widens every row, so the copy into the
 // larger array (R-U4) moves each row to its new offset.

@@ -32,7 +32,7 @@ bool is_c6_name(std::span<const std::uint8_t> bytes, bool blank_ok, bool system_
 C6 c6_field(std::string_view name, bool blank_ok, const std::string& what,
             const std::string& field);
 
-// Short HFP, rounded as typed and card input is (layouts.md section 0, ERRATA 1). A value that
+// Short HFP, rounded as typed and card input is (layouts.md section 0). A value that
 // overflows the short format (or is not finite) is refused with an ArrayError naming the field.
 std::uint32_t e_bits(double value, const std::string& what, const std::string& field);
 // Stored E as the layouts require: normalised, or a true zero (all 32 bits 0).

@@ -1,6 +1,6 @@
 // The UPIC array in core: thesis section 3 (l. 2063-2107, 2447-2490) and docs/layouts.md
 // section 2. Coordinates are stored as short HFP rounded, as the FORTRAN library rounds typed and
-// card input (layouts.md section 0, ERRATA 1); they are read back exactly. The x and y of an
+// card input (layouts.md section 0); they are read back exactly. The x and y of an
 // even-numbered row sit on a halfword boundary (10-byte rows from a doubleword), so they are
 // fetched and stored as two halfwords, as LE/STE of a misaligned operand would be a
 // specification exception.

@@ -79,7 +79,7 @@ public:
     // Moves a point or a hinge in place (R-U4, "move a point or a hinge"): the row is kept.
     void set_point(int row, const UpicPoint& point);
     // The same with the conversion named: a computed coordinate is truncated, as the 360's
-    // arithmetic leaves it; typed and card input is rounded (layouts.md section 0, ERRATA 1).
+    // arithmetic leaves it; typed and card input is rounded (layouts.md section 0).
     void set_point(int row, const UpicPoint& point, emu::HfpRounding rounding);
 
     // A flesh point after the last one; grows the array (R-U4) when NU = NA. Returns its row.

@@ -1,6 +1,6 @@
 // Pictures on the 2250: thesis chapter 2 (R-U3 skeletons visible at picture level, R-V4
 // skeleton-only display against flicker), appendix A (FMT4 hinges visible, FMT12 up to 16 frames
-// "on a small scale", R-V5, shared/spec/FORMATS.md) and docs/layouts.md section 2 (the UPIC
+// "on a small scale", R-V5, fig A.13; docs/display-2250.md) and docs/layouts.md section 2 (the UPIC
 // rows, intensities and hinges). A picture is a list of UPIC arrays in core; it is read from core
 // row by row and drawn through the 2250 graphics library (emulator/graphics/display_library.h)
 // into a graphic data set in an I/O-buffer block of the array area, so the core map shows it.

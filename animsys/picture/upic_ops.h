@@ -2,7 +2,7 @@
 // "add/delete points, add/delete lines, move point, add hinge, hinges visible/invisible";
 // "every rotation translates the centre of rotation to the origin first"), FMT4's buttons (4
 // add points, 5 delete points, 6 add lines, 8 move point, 12 add hinge, 13/14 hinges visible /
-// invisible; FORMATS.md) and docs/layouts.md section 2. Every operation works on the UPIC array
+// invisible; fig A.5) and docs/layouts.md section 2. Every operation works on the UPIC array
 // in emulated core through UpicArray and charges its loop on the cost model (geometry_cost.h).
 // Coordinates the user gives are rounded to short HFP (input conversion); coordinates the
 // program computes are truncated (the 360's arithmetic; layouts.md section 0).

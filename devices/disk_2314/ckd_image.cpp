@@ -1,6 +1,6 @@
 // A 2314 pack in Hercules' uncompressed CKD format; see ckd_image.h. Header layout: Hercules
-// cckd.h CKDDASD_DEVHDR (reference dasd-tape.md section 2); track slot layout: Hercules
-// ckddasd.c and dasdutil.c, verified against dasdinit 3.13 output (reference section 6).
+// cckd.h CKDDASD_DEVHDR; track slot layout: Hercules ckddasd.c and dasdutil.c, verified against
+// dasdinit 3.13 output (docs/disk-2314.md, "Pack image" and "What Hercules' tools check").
 #include "devices/disk_2314/ckd_image.h"
 
 #include "emulator/core/error.h"

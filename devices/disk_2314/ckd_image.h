@@ -1,9 +1,9 @@
 // A pack for the IBM 2314 Direct Access Storage Facility (a 2316 disk pack: 200 cylinders plus
 // 3 alternates, 20 tracks a cylinder) held in a host file in Hercules' uncompressed CKD format
-// ("CKD_P370"), as Hercules 3.13's dasdinit writes it. The format is described in
-// shared/reference/dasd-tape.md section 2 (Hercules cckd.h, dasdutil.c), the track capacity rule
-// in section 1.1 (Hercules capacity_calc, formula -2, checked against IBM's 2314 block tables).
-// See docs/disk-2314.md for the layout and for what "completed" means when a track is written.
+// ("CKD_P370"), as Hercules 3.13's dasdinit writes it (Hercules cckd.h, dasdutil.c), with the
+// track capacity rule of Hercules capacity_calc, formula -2, checked against IBM's 2314 block
+// tables. See docs/disk-2314.md ("Pack image", "Capacity rule") for the layout and for what
+// "completed" means when a track is written.
 #pragma once
 
 #include <array>
@@ -103,9 +103,9 @@ struct CkdTrack {
     bool operator==(const CkdTrack&) const = default;
 };
 
-// The 2314's track capacity rule (reference section 1.1): a record that is not the last on its
-// track costs 101 + (KL+DL)*2137/2048 bytes (integer division), plus 45 when it has a key; the
-// last costs DL, or 45+KL+DL with a key; the records after R0 must sum to at most 7294.
+// The 2314's track capacity rule (docs/disk-2314.md, "Capacity rule"): a record that is not the
+// last on its track costs 101 + (KL+DL)*2137/2048 bytes (integer division), plus 45 when it has a
+// key; the last costs DL, or 45+KL+DL with a key; the records after R0 must sum to at most 7294.
 struct Capacity2314 {
     static constexpr std::uint32_t track_bytes = 7294;
     static constexpr std::uint32_t record_overhead = 101;

@@ -1,6 +1,6 @@
 // The IBM 2314 disk drive and control unit: selection, the rotational model, ending status,
 // snapshots, and the facility; see disk_2314.h. The command set is in disk_2314_ccw.cpp.
-// Reference: shared/reference/dasd-tape.md sections 1 and 5; docs/disk-2314.md.
+// Reference: docs/disk-2314.md ("Geometry", "Commands", "Timing").
 #include "devices/disk_2314/disk_2314.h"
 
 #include "emulator/channel/channel.h"
@@ -175,7 +175,7 @@ emu::UnitStatus Disk2314::start(std::uint8_t command, emu::Subchannel& subchanne
         return emu::UnitStatus{emu::UnitStatus::busy | emu::UnitStatus::status_modifier};
     }
     if (command == static_cast<std::uint8_t>(Command::sense)) {
-        // Sense reports the last unit check once (reference section 5: six bytes).
+        // Sense reports the last unit check once (six bytes; docs/disk-2314.md, "Commands").
         std::array<std::uint8_t, 6> record = m_sense;
         record[3] = static_cast<std::uint8_t>(record[3] | (ready() ? Sense2314::online : 0));
         record[4] = m_drive;

@@ -1,8 +1,8 @@
 // The IBM 2314 Direct Access Storage Facility: one 2314 disk drive (a 2316 pack) behind the
 // 2314 control unit, on a high-speed multiplexor channel of the Model 44. Commands, status and
-// sense follow the 2311/2314 command set as summarised in shared/reference/dasd-tape.md section 5
-// (IBM Component Descriptions: 2314 DASF and 2844, GA26-3599; Hercules ckddasd.c; Cornwell's
-// rcornwell/sims ibm360_dasd.c); geometry and timing follow section 1. Every reconstructed
+// sense follow the 2311/2314 command set (IBM Component Descriptions: 2314 DASF and 2844,
+// GA26-3599; Hercules ckddasd.c; Cornwell's rcornwell/sims ibm360_dasd.c; docs/disk-2314.md,
+// "Commands"); geometry and timing as docs/disk-2314.md gives them. Every reconstructed
 // choice (the track's byte layout in time, the seek curve, sequencing details) is recorded in
 // docs/disk-2314.md.
 #pragma once
@@ -72,7 +72,7 @@ struct TrackLayout2314 {
     static TrackLayout2314 of(const CkdTrack& track);
 };
 
-// Sense bytes of the 2314 (reference section 5; bits as in Hercules and rcornwell/sims).
+// Sense bytes of the 2314 (docs/disk-2314.md, "Commands"; bits as in Hercules and rcornwell/sims).
 struct Sense2314 {
     // byte 0
     static constexpr std::uint8_t command_reject = 0x80;

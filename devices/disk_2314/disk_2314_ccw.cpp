@@ -1,7 +1,7 @@
 // The IBM 2314's channel commands: control (seek, recalibrate, set file mask), searches, reads
 // and writes, with the file mask, the sequence rules and the unit checks. Codes and semantics:
-// shared/reference/dasd-tape.md section 5 (Hercules ckddasd.c; rcornwell/sims ibm360_dasd.c;
-// IBM GA26-3599). Reconstructed details are listed in docs/disk-2314.md, "Commands".
+// Hercules ckddasd.c, rcornwell/sims ibm360_dasd.c and IBM GA26-3599. Reconstructed details are
+// listed in docs/disk-2314.md, "Commands".
 #include "devices/disk_2314/disk_2314.h"
 
 #include <algorithm>

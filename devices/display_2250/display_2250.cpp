@@ -1,8 +1,8 @@
 // The IBM 2250 Display Unit Model 1 on a System/360 channel: commands, status, sense, the
 // buffer, regeneration scheduling, attention and the keyboards; see display_2250.h. Command
 // codes, sense bytes 1-3 and the manual-input bytes follow GAM (IGG019OA, IGG019OE) and GSP
-// (IFFACA08) as shared/reference/gsp-2250.md 3.1 and 3.4 describe them; status follows the
-// 2250 Model 3 Component Description GA27-2721 p.32 and p.59 (shared/reference/ibm2250.md 7).
+// (IFFACA08); status follows the 2250 Model 3 Component Description GA27-2721 p.32 and p.59
+// (docs/display-2250.md, "Channel commands" and "Status and sense").
 #include "devices/display_2250/display_2250.h"
 
 #include "emulator/core/error.h"

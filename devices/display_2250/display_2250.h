@@ -1,9 +1,9 @@
 // The IBM 2250 Display Unit Model 1: a vector display with its own buffer, light pen,
 // programmed function keyboard and alphameric keyboard, attached straight to a System/360
 // channel. The Model 1's own manual (A27-2701) is lost; commands, orders, data formats, sense
-// and manual input follow what IBM's GAM/GSP code shows for the Model 1 (shared/reference/
-// gsp-2250.md 3, ERRATA 2), and the rest the 2250 Model 3 Component Description GA27-2721
-// (shared/reference/ibm2250.md). Every reconstructed choice is in docs/display-2250.md.
+// and manual input follow what IBM's GAM/GSP code (MVS 3.8j source) shows for the Model 1, and
+// the rest the 2250 Model 3 Component Description GA27-2721. docs/display-2250.md tags each fact
+// with its source and gives every reconstructed choice.
 // Regeneration is timed on the emulated clock: one event per pass, each pass's strokes kept as
 // the last dev::Regeneration for front ends.
 #pragma once
@@ -46,7 +46,7 @@ struct Display2250Config {
 
 class Display2250 final : public emu::IoDevice {
 public:
-    // Channel command codes (GAM IGG019OA's table, used for the Model 1; gsp-2250.md 3.1).
+    // Channel command codes (GAM IGG019OA's table, used for the Model 1; docs/display-2250.md).
     enum class Command : std::uint8_t {
         write_buffer = 0x01,
         read_buffer = 0x02,

@@ -2,8 +2,8 @@
 // feature). Source: IBM 2250 Model 3 Component Description GA27-2721 p.12 and p.21 (one EBCDIC
 // byte in, a stream of strokes on a small grid out; 62 drawable codes plus Space; basic and
 // large sizes with 14/21 RU pitch and 20/30 RU line spacing), and the Model 4 manual GA27-2723
-// p.12 (cell width 10/15 RU, nominal heights 0.12/0.18 in), as summarised in
-// shared/reference/ibm2250.md 2. The glyph shapes themselves are reconstructed (no IBM stroke
+// p.12 (cell width 10/15 RU, nominal heights 0.12/0.18 in); docs/display-2250.md, "Characters
+// and the character set". The glyph shapes themselves are reconstructed (no IBM stroke
 // table for the hardware generator survives in the sources at hand); docs/display-2250.md lists
 // the character set.
 #pragma once

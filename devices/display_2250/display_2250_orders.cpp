@@ -1,6 +1,6 @@
 // IBM 2250 Display Unit Model 1: order decoding and the regeneration pass; see
-// display_2250_orders.h. Orders and data formats follow GSP/GAM (shared/reference/gsp-2250.md
-// 3.2-3.3: SM X'2A' + mode byte, order lengths, 12-bit absolute coordinates with the blank bit
+// display_2250_orders.h. Orders and data formats follow GSP/GAM (docs/display-2250.md, "Orders":
+// SM X'2A' + mode byte, order lengths, 12-bit absolute coordinates with the blank bit
 // X'40', incremental bytes shifted left one with the low X bit 1 and the blank bit in the low Y
 // bit) and the 2250 Model 3 Component Description GA27-2721 (pp.12, 21-26, 27, 41: character
 // spacing and wrap, light-pen orders, timing). Codes GSP does not show are reconstructed and

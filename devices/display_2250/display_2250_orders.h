@@ -1,9 +1,9 @@
 // The regeneration engine of the IBM 2250 Display Unit Model 1: it executes the orders in the
 // buffer (control, graphic and character modes) for one regeneration pass and gives the stroke
 // list, the beam timing and how the pass ended. Orders: SM byte X'2A' then a mode-control byte,
-// as GSP/GAM emit them for every 2250 model (shared/reference/gsp-2250.md 3.2, 3.3) and as the
-// 2250 Model 3 Component Description GA27-2721 pp.21-26, 41 documents them; timing from
-// GA27-2721 p.27 (shared/reference/ibm2250.md 2). Internal to the device.
+// as GSP/GAM emit them for every 2250 model and as the 2250 Model 3 Component Description
+// GA27-2721 pp.21-26, 41 documents them (docs/display-2250.md, "Orders"); timing from GA27-2721
+// p.27 (docs/display-2250.md, "Regeneration and timing"). Internal to the device.
 #pragma once
 
 #include "devices/display_2250/display_2250_types.h"

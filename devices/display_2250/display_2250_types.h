@@ -1,6 +1,6 @@
 // What the IBM 2250 Display Unit Model 1 hands to a front end: one stroke list per regeneration
 // and its report. The beam draws on the 1024 x 1024 raster of a 12 x 12 inch face (one raster
-// unit about 0.3 mm; shared/reference/ibm2250.md 1); coordinates here are raster units with
+// unit about 0.3 mm; docs/display-2250.md, "Orders"); coordinates here are raster units with
 // the origin at the lower left, x to the right and y up, as the 2250's orders give them.
 // Devices emit strokes, never pixels: the rasteriser (a front-end library) turns them into an
 // image of the face, with the phosphor's glow and persistence.

@@ -1,8 +1,8 @@
 // The CalComp 835 microfilm plotter as a device of the Model 44 installation: a CRT film
 // recorder whose controller takes plot records (plot_records.h) and exposes strokes onto film
-// frames (film.h). No 835 manual is at hand (shared/reference/calcomp-360-44.md A.1,
-// model44-835.md 3): the device follows the microfilm recorders of its time (the SC-4020's
-// 1,024-point raster, beam intensities, ADVANCE FILM; the FR-80's on-line and off-line use)
+// frames (film.h). No 835 manual is at hand (docs/plotter-835.md, whose opening says what is
+// known): the device follows the microfilm recorders of its time (the SC-4020's 1,024-point
+// raster, beam intensities, ADVANCE FILM; the FR-80's on-line and off-line use)
 // and every number here is reconstructed in docs/plotter-835.md. PlotEngine is the logic the
 // controller runs on each block of records; CalComp835 drives it on line through a channel and
 // PlotController (plot_controller.h) drives the same engine off line from a plot tape.

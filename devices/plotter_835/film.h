@@ -1,10 +1,9 @@
 // The film in the CalComp 835's camera: the exposed frames, each a list of strokes on the
 // device's raster with the frame's metadata, and the lens masks that decide which part of the
-// square raster a frame holds. Devices emit strokes, never pixels (shared/spec/ARCHITECTURE.md,
-// "Pictures leave devices as strokes"); frontend/film turns them into images. The lens
-// apertures follow the SMPTE camera apertures of the period (16 mm 0.404 x 0.295 in; 35 mm
-// Academy 0.864 x 0.630 in) and a 4:3 television mask with rounded corners; all reconstructed
-// as the 835's, see docs/plotter-835.md ("Lens masks").
+// square raster a frame holds. Devices emit strokes, never pixels (docs/display-rendering.md);
+// frontend/film turns them into images. The lens apertures follow the SMPTE camera apertures of
+// the period (16 mm 0.404 x 0.295 in; 35 mm Academy 0.864 x 0.630 in) and a 4:3 television mask
+// with rounded corners; all reconstructed as the 835's, see docs/plotter-835.md ("Lens masks").
 #pragma once
 
 #include "devices/plotter_835/plot_records.h"

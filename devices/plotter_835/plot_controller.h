@@ -2,7 +2,7 @@
 // 2401 by the plotting library) block by block on its own tape transport and feeds each block
 // to the same PlotEngine the on-line device runs, so the film is the same either way. Off-line
 // operation is how the III FR-80 "normally operates" and what CalComp's software offered
-// (shared/reference/calcomp-360-44.md A.1, A.2); the transport's timing is the 2401-6's at
+// (docs/plotter-835.md, its opening); the transport's timing is the 2401-6's at
 // 1,600 bpi (devices/tape_2400/tape_2400.h), reconstructed for the 835's own drive.
 #pragma once
 

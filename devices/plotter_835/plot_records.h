@@ -1,8 +1,8 @@
 // The plot records of the CalComp 835 microfilm plotter as this emulation reconstructs them (no
 // 835 manual is at hand; docs/plotter-835.md gives every choice and its reasoning). The format
 // follows the Stromberg-Carlson SC-4020's order code in spirit (one fixed-length instruction
-// word per order, an opcode and packed coordinate fields; shared/reference/calcomp-360-44.md
-// A.2), cut to the Model 44's 32-bit word:
+// word per order, an opcode and packed coordinate fields; docs/plotter-835.md, "Record
+// format"), cut to the Model 44's 32-bit word:
 //
 //   bits 0-3   record type (PlotRecordType)
 //   bits 4-17  X, 14-bit two's complement, in plot units

@@ -1,6 +1,5 @@
-// The AWSTAPE image of a 2400-series tape reel (Hercules tapedev.h / awstape.c layout, as in
-// shared/reference/dasd-tape.md section 4); see aws_tape.h for the format and the crash-safety
-// contract.
+// The AWSTAPE image of a 2400-series tape reel (Hercules tapedev.h / awstape.c layout; see
+// docs/tape-2400.md, "AWS image"); see aws_tape.h for the format and the crash-safety contract.
 #include "devices/tape_2400/aws_tape.h"
 
 #include "emulator/core/error.h"

@@ -1,5 +1,5 @@
 // A reel of IBM 2400-series magnetic tape held as a Hercules AWSTAPE image (the P/390 format that
-// Hercules' awstape.c, tapemap, hetmap and hetget read; shared/reference/dasd-tape.md section 4).
+// Hercules' awstape.c, tapemap, hetmap and hetget read; docs/tape-2400.md, "AWS image").
 // Every chunk has a 6-byte header: the chunk's length and the previous chunk's length (both
 // 16-bit little-endian), flags1 (X'80' start of record, X'40' tape mark, X'20' end of record) and
 // flags2 (zero). A block is one chunk (flags X'A0') or a X'80' chunk, middle X'00' chunks and a

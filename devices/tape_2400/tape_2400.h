@@ -3,8 +3,8 @@
 // an AWSTAPE image (aws_tape.h). Commands, status and six sense bytes follow IBM 2400-Series
 // Magnetic Tape Units / 2803, 2804 Tape Controls Component Description (GA22-6866) as Hercules
 // tapeccws.c and Richard Cornwell's rcornwell/sims IBM360/ibm360_mt.c model them; speeds, densities
-// and the 0.6 in gap: shared/reference/dasd-tape.md section 4 and calcomp-360-44.md section C.
-// docs/tape-2400.md gives every number with its source or the word "reconstructed".
+// and the 0.6 in gap: docs/tape-2400.md, "Model", which gives every number with its source or
+// the word "reconstructed".
 #pragma once
 
 #include "devices/common/device_timer.h"

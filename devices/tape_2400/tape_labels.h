@@ -1,7 +1,7 @@
 // IBM standard tape labels (OS/360 "SL" tapes) and unlabelled ("NL") tapes on a 2400-series reel:
 // the 80-byte EBCDIC VOL1, HDR1/EOF1/EOV1 and HDR2/EOF2/EOV2 label records, field by field as
 // IBM OS Tape Labels (GC28-6680) lays them out and Hercules' sllib.h and hetmap decode them
-// (shared/reference/dasd-tape.md section 4, verified against hetinit, hetmap and tapemap), and the
+// (docs/tape-2400.md, "IBM standard labels", verified against hetinit, hetmap and tapemap), and the
 // layout of a labelled volume: VOL1 HDR1 HDR2 TM data TM EOF1 EOF2 TM, further files each
 // starting after the first tape mark of the pair, and TM TM at the end of the volume.
 #pragma once

@@ -17,8 +17,8 @@ constexpr std::uint16_t event_chain_command = 1; // arg: unit address
 
 ChannelTiming default_timing(ChannelKind kind) {
     // Standard multiplexor: 50,000 characters a second in byte mode (IBM fact sheet, 1965),
-    // so 20 us a byte. High-speed multiplexor in burst mode: 0.5 us a byte (reference
-    // model44-835.md 1.5). A CCW is a doubleword: two 1-us, 4-byte storage cycles.
+    // so 20 us a byte. High-speed multiplexor in burst mode: 0.5 us a byte (docs/faithfulness.md,
+    // "Kinds and timing"). A CCW is a doubleword: two 1-us, 4-byte storage cycles.
     switch (kind) {
     case ChannelKind::multiplexor:
         return ChannelTiming{.ns_per_byte = 20'000, .ccw_fetch_ns = 2'000};

@@ -4,7 +4,7 @@
 // docs/faithfulness.md for the rates. The channel fetches CCWs from storage (CAW at X'48'), runs
 // command and data chaining, TIC, SKIP, SLI and PCI, checks lengths, and stores the CSW at X'40'.
 // It follows the System/360 Principles of Operation (A22-6821), "Input/Output Operations", and
-// the Model 44 Functional Characteristics (A22-6875) as summarised in shared/reference.
+// the Model 44 figures docs/faithfulness.md ("Channels") gives with their sources.
 #pragma once
 
 #include "emulator/channel/ccw.h"

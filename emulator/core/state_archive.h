@@ -1,5 +1,5 @@
 // Machine state snapshots: one serialize(StateArchive&) per component saves and loads the same
-// fields in the same order (the ares / vAmiga pattern; see shared/reference/aesthetics-anchors.md).
+// fields in the same order (the ares / vAmiga pattern; see docs/architecture.md, "Snapshots").
 // Fields are fixed-width and big-endian, like the machine they describe; each component opens its
 // part with a tag and a version so that a snapshot from another layout is refused, not misread.
 #pragma once

@@ -1,5 +1,5 @@
 // The VOL1 label and the Format-1/3/4/5 DSCBs, byte for byte; see dscb.h (IBM GC28-6628 via
-// Hercules dasdblks.h, shared/reference/dasd-tape.md section 3).
+// Hercules dasdblks.h; docs/volumes-2314.md, "Volume layout").
 #include "emulator/dasd/dscb.h"
 
 #include "emulator/core/error.h"

@@ -1,8 +1,8 @@
 // The OS/360 volume labels on a 2314 pack, byte for byte: the VOL1 label and the Format-1, -3,
 // -4 and -5 DSCBs (44-byte key + 96-byte data). Offsets follow IBM OS/360 System Control Blocks
 // (GC28-6628, "DSCB formats") as transcribed in Hercules dasdblks.h (struct FORMAT1_DSCB ...
-// FORMAT5_DSCB, DSXTENT, F5AVEXT) and shared/reference/dasd-tape.md section 3; each field below
-// names its absolute offset in the 140-byte DSCB (key at 0-43, data at 44-139).
+// FORMAT5_DSCB, DSXTENT, F5AVEXT; docs/volumes-2314.md, "Volume layout" and "Datasets"); each
+// field below names its absolute offset in the 140-byte DSCB (key at 0-43, data at 44-139).
 // Dataset and member name rules: see dataset_name_problem below.
 #pragma once
 
@@ -188,7 +188,7 @@ struct Format4Dscb {
     std::uint8_t dir_blocks_per_track = 0; // 75 DS4DEVDB
     Extent vtoc_extent;                    // 105 DS4VTOCE
 
-    // The 2314 device constants (reference section 1.1, as dasdload writes them [V]).
+    // The 2314 device constants, as dasdload writes them [V] (volumes-2314.md, "Volume layout").
     static Format4Dscb for_2314(const Extent& vtoc, std::uint16_t alternate_tracks);
     DscbRecord encode() const; // key 44 x X'04'
     static Format4Dscb decode(const DscbRecord& record);

@@ -1,8 +1,8 @@
 // A strict checker of an OS/360 volume on a 2314 pack image: every track against its slot and
 // the capacity rule, the IPL records and VOL1, the F4 device constants, every F1/F3 extent, the
 // F5 free space, sequential datasets' EOF and DS1LSTAR, PDS directories and members, dates.
-// Rules from shared/reference/dasd-tape.md sections 1.1, 3 and 6 (what Hercules' tools miss)
-// and IBM OS/360 DADSM (GC28-6550); the list with reasons is in docs/volumes-2314.md.
+// Rules from Hercules' DASD sources and tools (what they miss, too) and IBM OS/360 DADSM
+// (GC28-6550); the list with reasons is in docs/volumes-2314.md, "The checker".
 #pragma once
 
 #include "devices/disk_2314/ckd_image.h"

@@ -1,6 +1,6 @@
 // The 2250 graphics library on the supervisor; see display_library.h for the decisions (the face,
-// the orders, the cost per point). Orders and data follow shared/reference/gsp-2250.md 3.2-3.3
-// and docs/display-2250.md; the channel program is GAM's write with restart (gsp-2250.md 3.1).
+// the orders, the cost per point). Orders and data follow GSP (docs/display-2250.md, "Orders");
+// the channel program is GAM's write with restart (docs/display-2250.md, "Channel commands").
 #include "emulator/graphics/display_library.h"
 
 #include "devices/display_2250/display_2250_font.h"

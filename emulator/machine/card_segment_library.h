@@ -2,7 +2,7 @@
 // Until the 2314 packs are built (their own issue), the system device behind the overlay
 // supervisor is the card reader: for each load the operator feeds the segment's deck, and a
 // command-chained channel program reads each card straight to its load address (the way a
-// 360/44 loaded a binary deck; shared/reference/model44-835.md 1.5, Koning's account).
+// 360/44 loaded a binary deck, Koning's account; docs/faithfulness.md, "Overlay supervisor").
 // Every byte value has an EBCDIC punch code, so data mode 1 carries the object code as it is.
 #pragma once
 

@@ -46,7 +46,7 @@ std::string join(const std::vector<std::string>& lines) {
 }
 
 // The standard multiplexor has 64 subchannels; the high-speed ones together 72 devices
-// (shared/reference/model44-835.md 1.5).
+// (docs/faithfulness.md, "Kinds and timing").
 constexpr std::size_t standard_subchannels = 64;
 
 } // namespace

@@ -1,5 +1,5 @@
 // The CalComp plotting library on the supervisor; see calcomp_library.h. The calling
-// conventions follow shared/reference/calcomp-360-44.md A.4; the instruction counts charged
+// conventions follow docs/plotter-835.md, "The plotting library"; the instruction counts charged
 // for each call are reconstructed from what a 44PS FORTRAN library would execute
 // (docs/plotter-835.md, "CPU time").
 #include "emulator/plotting/calcomp_library.h"

@@ -1,11 +1,11 @@
 // The plotting library among the supervisor's services: CalComp's "basic software" calls
 // (PLOTS, PLOT, FACTOR, WHERE, SYMBOL, NUMBER, NEWPEN) with their FORTRAN calling conventions
-// (shared/reference/calcomp-360-44.md A.4, from the USGS, DECUS and CSM reimplementations),
-// plus a frame advance for the microfilm plotter (PLOT with IPEN -999 and the named entry
-// FRAME, A.4's recommendation). It builds 835 plot records (devices/plotter_835/plot_records.h)
-// in a buffer in emulated core and ships each full buffer by a channel program: a Write CCW to
-// the 835 on line, or to a 2401 tape drive for the off-line plotter. The arithmetic a 360/44
-// FORTRAN library would do is charged on the Model 44 cost model; docs/plotter-835.md gives the
+// (from the USGS, DECUS and CSM reimplementations; docs/plotter-835.md, "The plotting library"),
+// plus a frame advance for the microfilm plotter (PLOT with IPEN -999 and the named entry FRAME,
+// as that page recommends). It builds 835 plot records (devices/plotter_835/plot_records.h) in a
+// buffer in emulated core and ships each full buffer by a channel program: a Write CCW to the
+// 835 on line, or to a 2401 tape drive for the off-line plotter. The arithmetic a 360/44 FORTRAN
+// library would do is charged on the Model 44 cost model; docs/plotter-835.md gives the
 // reconstructed instruction counts per call.
 #pragma once
 

@@ -1,9 +1,9 @@
 // The stroke font of the plotting library's SYMBOL and NUMBER: the FORTRAN character set (A-Z,
 // 0-9, blank and = + - * / ( ) , . ' $ : ?) and the fifteen centred special symbols 0-14 in the
 // order CalComp's basic software numbers them (square, octagon, triangle, plus, X, diamond,
-// arrow, ...; shared/reference/calcomp-360-44.md A.4), drawn as short vector strokes like the
-// SC-4020's character "type" modes and CalComp's own line-drawn characters (A.2). The glyph
-// shapes are reconstructed; docs/plotter-835.md ("SYMBOL font") lists them.
+// arrow, ...; as the USGS, DECUS and CSM reimplementations give it), drawn as short vector
+// strokes like the SC-4020's character "type" modes and CalComp's own line-drawn characters. The
+// glyph shapes are reconstructed; docs/plotter-835.md ("SYMBOL font") lists them.
 //
 // A glyph is text: polylines separated by blanks, each a run of two-digit points "xy". Letters
 // sit on a grid 0-4 wide and 0-6 high (the cap height is six units, the advance six units);

@@ -1,6 +1,6 @@
 // The map of main storage: which area sits where, how large it is and how much of it is used.
 // The thesis plans a "200K machine" with a 20-30K resident control program, overlays for the
-// other procedures, and the rest of core for arrays (SEED-DIGEST R-M1, R-O3); this map is how
+// other procedures, and the rest of core for arrays (R-M1, R-O3); this map is how
 // that budget is shown and checked.
 #pragma once
 

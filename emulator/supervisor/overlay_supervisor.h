@@ -1,6 +1,6 @@
 // The overlay supervisor: program segmentation as the Model 44 Programming System offered it
 // (IBM C28-6810, "program segmentation"; the loading rules follow the OS/360 overlay supervisor
-// summarised in shared/reference/calcomp-360-44.md B.3, reduced to one overlay region).
+// reduced to one overlay region; docs/faithfulness.md, "Overlay supervisor").
 // The resident part stays in core; each other segment is read from the system device into the
 // overlay area when it is entered and is not already there. Each load is a real channel program
 // with the device's timing, and loads are counted and timed.

@@ -1,6 +1,6 @@
 // Image files for the headless path: write a face (or any 8-bit image) as PNG or TIFF through
 // OpenImageIO, read one back, and compare two within a tolerance. The only library that links
-// OpenImageIO (shared/reference/toolchain-probe.md 2 and 7: it costs ~0.5 s to load).
+// OpenImageIO (it costs ~0.5 s to load; docs/display-rendering.md, "OpenImageIO on Debian 12").
 #pragma once
 
 #include "frontend/raster/phosphor_raster.h"

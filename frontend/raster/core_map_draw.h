@@ -2,7 +2,7 @@
 // storage, each area of the supervisor's core map (the permanent locations, the resident
 // program, the overlay area, the array area) a band, and beside it the array area enlarged, one
 // band an array block, with how much of each is used. The thesis plans its 200K machine by these
-// areas (SEED-DIGEST R-M1, R-O3; the budget of fig 4.3); the picture is how a reader sees where
+// areas (R-M1, R-O3; the budget of fig 4.3); the picture is how a reader sees where
 // the bytes go. Plain data in, an image out: the caller reads core, this file only draws.
 #pragma once
 

@@ -1,5 +1,5 @@
 // The 2250's programmed function keyboard as a picture: 32 keys with lamps, the overlay's
-// labels and its 8-bit code punched along the top edge (shared/reference/ibm2250.md 6). The
+// labels and its 8-bit code punched along the top edge (docs/display-2250.md, "Keyboards"). The
 // view is plain data the caller fills from the device; the layout is shared by drawing and by
 // hit testing, so a click lands on the key it shows. Key k sits in row k / 8, column k % 8
 // (four rows of eight: the arrangement this project uses; see docs/display-rendering.md).

@@ -1,8 +1,8 @@
 // The 2250's face as a picture: a software rasteriser that draws a regeneration's stroke list
 // into an image of the 12 x 12 inch face with a phosphor look (bright core, soft glow, additive
 // light, antialiased lines, dots for points) and persistence between regenerations. Follows
-// shared/spec/ARCHITECTURE.md ("Pictures leave devices as strokes") and docs/display-rendering.md
-// (phosphor colour, glow and decay model; every constant there is "reconstructed").
+// docs/display-rendering.md (devices give strokes, never pixels; the phosphor colour, glow and
+// decay model; every constant there is "reconstructed").
 // Host pixel maths only: nothing here is emulated time, and the same strokes give the same bytes.
 #pragma once
 

@@ -1,7 +1,7 @@
 // `m44 lib` as the librarian runs it (frontend/cmd_lib.h): a pack made by `m44 pack
 // init` and formatted by `m44 lib format` (the datasets of fig 3.1, R-F3), items filed through
 // the Libraries API (docs/layouts.md sections 2-12), then `ls` checked against the library
-// screens FMT3, FMT7, FMT11, FMT15, FMT20 (shared/spec/FORMATS.md) and `dump` against the byte
+// screens FMT3, FMT7, FMT11, FMT15, FMT20 (docs/layouts.md section 12) and `dump` against the byte
 // offsets and decoded rows of layouts.md, exact line for line for a small UPIC and a sequence.
 // The bad inputs: no pack, no volume, no libraries, an unknown library, a name not found, an
 // ambiguous name, a bad item (its InputError, exit 1).

@@ -1,6 +1,6 @@
 // Tests of the 2250 graphics library (emulator/graphics/display_library.h): the mapping of the
 // picture area onto the raster, the orders and data of a graphic data set byte for byte
-// (shared/reference/gsp-2250.md 3.2-3.3), the count pass, the buffer's end, scissoring, text, and
+// (docs/display-2250.md, "Orders"), the count pass, the buffer's end, scissoring, text, and
 // the load and regeneration figures from the device.
 #include "emulator/graphics/display_library.h"
 #include "tests/support/test_installation.h"

@@ -126,7 +126,7 @@ TEST(PictureUpicOps, RU6RotationAboutACentre) {
     EXPECT_NE(t.area.flags(u.handle()) & flag_modified, 0);
 }
 
-// Layouts.md section 0, ERRATA 1: a computed coordinate is truncated. 0 + 0.1 stores
+// Layouts.md section 0: a computed coordinate is truncated. 0 + 0.1 stores
 // X'40199999'; the same typed in (move_point) is rounded, X'4019999A'.
 TEST(PictureUpicOps, RU5TranslationTruncatesTypedInputRounds) {
     Area t;

@@ -1,6 +1,6 @@
 // The 2314 pack image in Hercules' uncompressed CKD format: creating, opening and validating it
-// (shared/reference/dasd-tape.md section 2), writing tracks back, and the 2314 capacity rule of
-// section 1.1 (Hercules capacity_calc formula -2, IBM's 2314 block tables).
+// (docs/disk-2314.md, "Pack image"), writing tracks back, and the 2314 capacity rule
+// (Hercules capacity_calc formula -2, IBM's 2314 block tables; docs/disk-2314.md).
 #include "devices/disk_2314/ckd_image.h"
 #include "emulator/core/error.h"
 #include "tests/disk/disk_test_support.h"
@@ -286,7 +286,7 @@ TEST(Capacity2314, FitsCountsTheLastRecordShort) {
     };
     EXPECT_TRUE(Capacity2314::fits(std::vector<CkdCount>{r0, block(1, 3520), block(2, 3520)}));
     EXPECT_FALSE(Capacity2314::fits(std::vector<CkdCount>{r0, block(1, 3521), block(2, 3520)}));
-    // One 240-byte block and an EOF: 101 + 250 + 0 (reference section 1.1's DS1TRBAL example).
+    // One 240-byte block and an EOF: 101 + 250 + 0 (the capacity rule of docs/disk-2314.md).
     EXPECT_EQ(Capacity2314::bytes_used(std::vector<CkdCount>{r0, block(1, 240), block(2, 0)}),
               351U);
 }

@@ -1,6 +1,6 @@
 // The 2314's channel commands through a real emu::Channel with CCWs in emu::CoreStorage:
 // seeks, searches with TIC loops, reads, writes, the file mask, and every unit check with its
-// sense bytes (shared/reference/dasd-tape.md section 5; docs/disk-2314.md, "Commands").
+// sense bytes (docs/disk-2314.md, "Commands").
 #include "emulator/core/state_archive.h"
 #include "tests/disk/disk_test_support.h"
 

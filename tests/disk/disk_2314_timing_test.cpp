@@ -25,7 +25,8 @@ TEST(Timing2314, SeekCurve) {
 }
 
 TEST(Timing2314, AverageSeekOverRandomPairsIsAbout60Ms) {
-    // Every ordered pair of distinct cylinders of 200: the reference's 60 ms A-series average.
+    // Every ordered pair of distinct cylinders of 200: the A-series' 60 ms average
+    // (docs/disk-2314.md, "Timing").
     emu::Ticks total = 0;
     std::uint64_t pairs = 0;
     for (int a = 0; a < 200; ++a) {

@@ -1,5 +1,5 @@
-// Interoperation with Hercules 3.13's DASD tools at the CKD layer (shared/reference/dasd-tape.md
-// sections 6 and 7): a pack made by dasdinit opens here and its tracks read; a pack made here
+// Interoperation with Hercules 3.13's DASD tools at the CKD layer (docs/disk-2314.md, "What
+// Hercules' tools check"): a pack made by dasdinit opens here and its tracks read; a pack made here
 // is read track by track by ckd2cckd (Hercules' own track reader, which rejects a home address
 // that disagrees with its slot) and its records are listed by cckddiag. The tools must be on
 // PATH (CI installs the hercules package): a missing tool fails the test. Exit codes of these

@@ -1,8 +1,8 @@
 // Hercules' own CKD engine reads a pack made here: the pack's IPL records hold a channel program
 // (Seek, Search ID Equal with its TIC loop, Read Data) that Hercules runs when it IPLs from the
-// pack, headless, with its panel commands from a script (shared/reference/dasd-tape.md 6,
-// "Hercules itself as a channel/CCW checker"). The record it reads lands in Hercules' storage,
-// and its display of that storage is compared with the record. Hercules must be on PATH.
+// pack, headless, with its panel commands from a script (docs/disk-2314.md, "What Hercules' tools
+// check"). The record it reads lands in Hercules' storage, and its display of that storage is
+// compared with the record. Hercules must be on PATH.
 #include "emulator/text/ebcdic.h"
 #include "tests/disk/disk_test_support.h"
 #include "tests/support/host_tools.h"

@@ -1,5 +1,5 @@
 // The IBM 2250 Model 1 behind a real channel: GAM's buffer-load chain (Set Buffer Address and
-// Stop, Write Buffer, Set Buffer Address and Start: X'07' X'01' X'27', gsp-2250.md 3.1) from
+// Stop, Write Buffer, Set Buffer Address and Start: X'07' X'01' X'27'; docs/display-2250.md) from
 // CCWs in core on a high-speed multiplexor, regeneration on the installation's event loop, and
 // a light-pen attention taken as an interruption with its sense read by a channel program.
 #include "emulator/channel/channel.h"

@@ -1,5 +1,5 @@
-// IBM 2250 Display Unit Model 1 as a channel device: command codes (GAM's table, gsp-2250.md
-// 3.1), status and sense (3.4), the buffer and its address register, the 4K option, the light
+// IBM 2250 Display Unit Model 1 as a channel device: command codes (GAM's table), status and
+// sense (docs/display-2250.md), the buffer and its address register, the 4K option, the light
 // pen, the programmed function keyboard with overlay code and lamps, the alphameric keyboard
 // with cursor, END and CANCEL, and the snapshot.
 #include "emulator/core/error.h"

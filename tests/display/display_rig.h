@@ -1,6 +1,6 @@
 // Test helpers for the IBM 2250 Display Unit Model 1: a display on test::FakeSubchannel, and a
 // small builder for buffer images (orders SM X'2A' + mode byte; absolute coordinates as 12-bit
-// buffer units, four to a raster unit, with the blank bit X'4000' in X; gsp-2250.md 3.2-3.3).
+// buffer units, four to a raster unit, with the blank bit X'4000' in X; docs/display-2250.md).
 #pragma once
 
 #include "devices/display_2250/display_2250.h"

@@ -1,5 +1,5 @@
 // The strict checker on hand-damaged packs: each finding names cylinder, head, record and
-// dataset; the damage Hercules' tools miss (shared/reference/dasd-tape.md section 6) is caught.
+// dataset; the damage Hercules' tools miss (docs/volumes-2314.md, "The checker") is caught.
 #include "emulator/dasd/pack_checker.h"
 #include "pack_test_support.h"
 

@@ -1,5 +1,5 @@
 // DSCB and VOL1 encode/decode against exact bytes (dasdload's and dasdinit's, read here with
-// Hercules 3.13 as shared/reference/dasd-tape.md section 6 describes), and the name rules.
+// Hercules 3.13; docs/volumes-2314.md, "Volume layout"), and the name rules.
 #include "emulator/dasd/dscb.h"
 
 #include <gtest/gtest.h>

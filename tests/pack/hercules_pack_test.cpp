@@ -1,10 +1,10 @@
-// Hercules 3.13's tools as independent readers and writers (shared/reference/dasd-tape.md
-// sections 6 and 7): dasdls lists a pack made here; dasdseq, dasdcat and dasdpdsu give back
+// Hercules 3.13's tools as independent readers and writers (docs/volumes-2314.md, "Hercules as an
+// independent reader"): dasdls lists a pack made here; dasdseq, dasdcat and dasdpdsu give back
 // byte-identical data; a pack made by dasdload lists and reads here, and the checker accepts it
 // with exactly dasdload's known quirks as notes. The tools must be on PATH; a missing tool fails.
 #include "emulator/dasd/pack_checker.h"
-#include "frontend/cmd_pack.h"
 #include "emulator/text/ebcdic.h"
+#include "frontend/cmd_pack.h"
 #include "pack_test_support.h"
 
 namespace emu::dasd {
@@ -78,7 +78,7 @@ TEST(Hercules, ReadsAPackMadeHere) {
     EXPECT_NE(text.find("FRAME 99  MOVE 10,20"), std::string::npos);
 
     EXPECT_TRUE(run_tool("dasdcat", "-i " + quoted(p) + " 'ANIM.LIB/HELLO'") == joined(hello));
-    // dasdcat lists the members in lower case, as the reference shows.
+    // dasdcat lists the members in lower case (docs/volumes-2314.md).
     EXPECT_EQ(run_tool("dasdcat", "-i " + quoted(p) + " 'ANIM.LIB/?'"), "abc\nhello\n");
     run_tool("dasdpdsu", quoted(p) + " ANIM.LIB", dir.path());
     EXPECT_TRUE(read_file(dir / "hello.mac") == joined(hello));

@@ -1,4 +1,4 @@
-// The installation's wiring and validate() (SEED-DIGEST R-M2).
+// The installation's wiring and validate() (docs/requirements.md R-M2).
 #include "emulator/core/error.h"
 #include "tests/support/test_installation.h"
 

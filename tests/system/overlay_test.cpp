@@ -1,5 +1,5 @@
 // The overlay supervisor: segments read into the overlay area on entry, through a real channel
-// program with the system device's timing (SEED-DIGEST R-O3, R-M1).
+// program with the system device's timing (docs/requirements.md R-O3, R-M1).
 #include "emulator/core/error.h"
 #include "tests/support/test_installation.h"
 

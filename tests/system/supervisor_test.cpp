@@ -1,5 +1,5 @@
 // The resident supervisor: I/O requests, sense after unit check, CPU charging, the interval
-// timer, console messages and the core map (SEED-DIGEST R-M1).
+// timer, console messages and the core map (docs/requirements.md R-M1).
 #include "emulator/core/error.h"
 #include "emulator/supervisor/channel_program.h"
 #include "emulator/text/ebcdic.h"

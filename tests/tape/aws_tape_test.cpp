@@ -1,5 +1,5 @@
-// The AWSTAPE image (Hercules tapedev.h / awstape.c layout, shared/reference/dasd-tape.md
-// section 4): byte-exact encoding, round trips through write and read, forward and backward
+// The AWSTAPE image (Hercules tapedev.h / awstape.c layout; docs/tape-2400.md, "AWS image"):
+// byte-exact encoding, round trips through write and read, forward and backward
 // reading, positioning, truncation on write, and every malformed image refused with a message
 // naming the file, the block and the byte offset.
 #include "emulator/core/error.h"

@@ -45,7 +45,7 @@ TEST_F(TapeCommand, InitWritesVol1AndADummyHdr1LikeHetinit) {
     const CommandRun run = tape({"init", path("t.aws"), "ANIMT1", "--owner", "HERCULES"});
     ASSERT_EQ(run.code, 0) << run.err;
     const auto bytes = read_file(path("t.aws"));
-    EXPECT_EQ(bytes.size(), 178u); // the size hetinit -d gives (reference section 4)
+    EXPECT_EQ(bytes.size(), 178u); // the size hetinit -d gives (docs/tape-2400.md)
     AwsTape image = AwsTape::open(path("t.aws"), AwsTape::Access::read_only);
     std::vector<std::uint8_t> data;
     image.read_forward(data);

@@ -1,5 +1,5 @@
 // Hercules 3.13's tape tools (Debian package hercules) as independent readers and writers of our
-// AWSTAPE images, as shared/reference/dasd-tape.md section 6 verified them: tapemap and hetmap
+// AWSTAPE images (docs/tape-2400.md, "What Hercules' tools check"): tapemap and hetmap
 // list a tape `m44 tape` wrote (their output text is compared, not their exit codes, which are
 // unreliable), hetget extracts the same bytes, hetupd converts it to HET and back unchanged, and
 // we read tapes made by hetinit and hetupd. The tools must be on PATH: a missing one fails.
@@ -85,7 +85,7 @@ protected:
 TEST_F(HerculesInterop, TapemapListsOurTape) {
     make_tape();
     // One "File" a tape-mark-delimited section: the labels are files of their own to tapemap,
-    // and the final tape mark of the pair shows as an empty file (as in the reference's map).
+    // and the final tape mark of the pair shows as an empty file (as tapemap shows it).
     const std::string expected =
         "VOL1ANIMT1                               HERCULES                               \n"
         "HDR1ANIM.FRAMES      ANIMT100010001000100 720450000000000000IBM OS/360          \n"

@@ -70,7 +70,7 @@ TEST(TapeLabels, Hdr2FieldsAtTheirOffsets) {
     hdr2.job_step = "ANIMJOB /STEP1";
     hdr2.block_attribute = 'B';
     const LabelRecord record = build_label2(hdr2);
-    // The reference's hetmap -t line for the same label.
+    // hetmap -t's line for the same label (docs/tape-2400.md, "IBM standard labels").
     EXPECT_EQ(text_of(record).substr(0, 39), "HDR2F008000008030ANIMJOB /STEP1       B");
     EXPECT_EQ(parse_label2(record), hdr2);
 }
