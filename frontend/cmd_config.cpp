@@ -4,7 +4,7 @@
 #include <iostream>
 #include <sstream>
 
-namespace emu::cli {
+namespace front::cli {
 
 int config_command(Args args) {
     const Options options(args, {"--storage"}, {});
@@ -17,9 +17,9 @@ int config_command(Args args) {
     }
     std::ostringstream paper;
     std::ostringstream typewriter;
-    Installation installation(*config, HostBindings{.printer_paper = &paper,
-                                                    .console_paper = &typewriter,
-                                                    .console_keyboard = nullptr});
+    emu::Installation installation(*config, emu::HostBindings{.printer_paper = &paper,
+                                                              .console_paper = &typewriter,
+                                                              .console_keyboard = nullptr});
     std::cout << installation.describe();
     const auto problems = installation.validate();
     if (problems.empty()) {
@@ -32,4 +32,4 @@ int config_command(Args args) {
     return exit_failure;
 }
 
-} // namespace emu::cli
+} // namespace front::cli

@@ -6,7 +6,7 @@
 
 #include <iostream>
 
-namespace emu::cli {
+namespace front::cli {
 
 int deck_command(Args args) {
     if (args.empty() || (args[0] != "check" && args[0] != "punch") ||
@@ -14,14 +14,14 @@ int deck_command(Args args) {
         std::cerr << "m44 deck: usage: m44 deck check FILE | m44 deck punch FILE OUT\n";
         return exit_usage;
     }
-    const auto cards = dev::parse_deck(read_host_file(args[1], "card deck"), args[1]);
+    const auto cards = dev::parse_deck(emu::read_host_file(args[1], "card deck"), args[1]);
     if (args[0] == "check") {
         std::cout << args[1] << ": " << cards.size()
                   << " cards, all within 80 columns and EBCDIC\n";
         return exit_ok;
     }
     // The card images replace OUT only once they are all written.
-    ReplacingFile out(args[2], "card images");
+    emu::ReplacingFile out(args[2], "card images");
     for (const auto& card : cards) {
         out.stream().write(reinterpret_cast<const char*>(card.data()),
                            static_cast<std::streamsize>(card.size()));
@@ -31,4 +31,4 @@ int deck_command(Args args) {
     return exit_ok;
 }
 
-} // namespace emu::cli
+} // namespace front::cli

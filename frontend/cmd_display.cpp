@@ -6,15 +6,15 @@
 #include "devices/display_2250/display_2250.h"
 #include "emulator/channel/channel.h"
 #include "emulator/core/host_file.h"
-#include "frontend/cmd_display_view.h"
 #include "emulator/storage/core_storage.h"
+#include "frontend/cmd_display_view.h"
 
 #include <charconv>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
-namespace emu::cli {
+namespace front::cli {
 
 namespace {
 
@@ -23,7 +23,7 @@ constexpr std::uint32_t address_at = 0x0800;
 constexpr std::uint32_t image_at = 0x1000;
 constexpr std::uint32_t storage_bytes = 65'536;
 
-std::string microseconds(Ticks ns) {
+std::string microseconds(emu::Ticks ns) {
     std::ostringstream out;
     out << ns / 1'000 << '.' << std::setw(3) << std::setfill('0') << ns % 1'000 << " us";
     return out.str();
@@ -128,16 +128,16 @@ int display_command(Args args) {
         }
     }
     const std::string& path = options.words().front();
-    const std::string image = read_host_file(path, "2250 buffer image");
+    const std::string image = emu::read_host_file(path, "2250 buffer image");
     if (image.empty() || image.size() > storage_bytes - image_at) {
         std::cerr << "m44 display: " << path << ": " << image.size()
                   << " bytes; a buffer image has 1 to " << config.buffer_bytes << " bytes\n";
         return exit_failure;
     }
 
-    CoreStorage storage(storage_bytes);
-    EventLoop loop;
-    Channel channel(2, ChannelKind::high_speed_multiplexor, storage, loop);
+    emu::CoreStorage storage(storage_bytes);
+    emu::EventLoop loop;
+    emu::Channel channel(2, emu::ChannelKind::high_speed_multiplexor, storage, loop);
     dev::Display2250 display(config);
     channel.attach(0x00, display);
     for (std::size_t i = 0; i < image.size(); ++i) {
@@ -146,36 +146,38 @@ int display_command(Args args) {
     }
     storage.store_u16(address_at, 0x0000);
     const auto count = static_cast<std::uint16_t>(image.size());
-    storage.store_u64(
-        ccw_at,
-        Ccw{.command = 0x07, .data_address = address_at, .flags = Ccw::chain_command, .count = 2}
-            .encode());
-    storage.store_u64(
-        ccw_at + 8,
-        Ccw{.command = 0x01, .data_address = image_at, .flags = Ccw::chain_command, .count = count}
-            .encode());
+    storage.store_u64(ccw_at, emu::Ccw{.command = 0x07,
+                                       .data_address = address_at,
+                                       .flags = emu::Ccw::chain_command,
+                                       .count = 2}
+                                  .encode());
+    storage.store_u64(ccw_at + 8, emu::Ccw{.command = 0x01,
+                                           .data_address = image_at,
+                                           .flags = emu::Ccw::chain_command,
+                                           .count = count}
+                                      .encode());
     storage.store_u64(
         ccw_at + 16,
-        Ccw{.command = 0x27, .data_address = address_at, .flags = 0, .count = 2}.encode());
-    storage.store_u32(caw_location, Caw{.key = 0, .ccw_address = ccw_at}.encode());
-    const DeviceAddress unit{0x200};
-    if (channel.start_io(unit) != ConditionCode::cc0) {
+        emu::Ccw{.command = 0x27, .data_address = address_at, .flags = 0, .count = 2}.encode());
+    storage.store_u32(emu::caw_location, emu::Caw{.key = 0, .ccw_address = ccw_at}.encode());
+    const emu::DeviceAddress unit{0x200};
+    if (channel.start_io(unit) != emu::ConditionCode::cc0) {
         std::cerr << "m44 display: the 2250 did not start the channel program\n";
         return exit_failure;
     }
     while (!channel.interruption_pending() && loop.run_next()) {
     }
-    const Interruption loaded = channel.accept_interruption();
+    const emu::Interruption loaded = channel.accept_interruption();
     std::cout << path << ": " << image.size() << " bytes written to the 2250-1 buffer ("
               << config.buffer_bytes << " bytes) at 200 in " << microseconds(loaded.when_ns)
-              << "; CSW status " << describe(loaded.csw.unit);
+              << "; CSW status " << emu::describe(loaded.csw.unit);
     if (!loaded.csw.channel.zero()) {
-        std::cout << ", " << describe(loaded.csw.channel);
+        std::cout << ", " << emu::describe(loaded.csw.channel);
     }
     std::cout << "\n";
 
     // Run until the regenerations are in, or regeneration stops, or 10 s of emulated time.
-    const Ticks limit = loop.now() + 10 * ns_per_s;
+    const emu::Ticks limit = loop.now() + 10 * emu::ns_per_s;
     std::uint64_t printed = 0;
     while (printed < wanted && loop.now() < limit) {
         if (display.regenerations() > printed) {
@@ -188,8 +190,8 @@ int display_command(Args args) {
         }
     }
     if (channel.interruption_pending()) {
-        const Interruption i = channel.accept_interruption();
-        std::cout << "interruption from 200: " << describe(i.csw.unit) << "; sense";
+        const emu::Interruption i = channel.accept_interruption();
+        std::cout << "interruption from 200: " << emu::describe(i.csw.unit) << "; sense";
         const auto& sense = display.sense_bytes();
         for (const std::uint8_t b : sense) {
             std::cout << ' ' << std::hex << std::uppercase << std::setw(2) << std::setfill('0')
@@ -223,4 +225,4 @@ int display_command(Args args) {
     return exit_ok;
 }
 
-} // namespace emu::cli
+} // namespace front::cli

@@ -6,10 +6,10 @@
 
 #include "frontend/commands.h"
 
-namespace emu::cli {
+namespace front::cli {
 
 // m44 display BUFFERFILE [--regenerations N] [--buffer 4K|8K] [--strokes] [--png OUT]
 //                        [--window]
 int display_command(Args args);
 
-} // namespace emu::cli
+} // namespace front::cli

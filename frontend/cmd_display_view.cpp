@@ -3,10 +3,10 @@
 
 #include "emulator/core/error.h"
 #include "emulator/core/host_file.h"
+#include "emulator/text/ebcdic.h"
 #include "frontend/image/image_file.h"
 #include "frontend/raster/phosphor_raster.h"
 #include "frontend/window/display_window.h"
-#include "emulator/text/ebcdic.h"
 
 #include <algorithm>
 #include <charconv>
@@ -15,7 +15,7 @@
 #include <sstream>
 #include <thread>
 
-namespace emu::cli {
+namespace front::cli {
 
 namespace {
 
@@ -46,7 +46,8 @@ void deliver(const front::WindowInput& input, dev::Display2250& display) {
     for (const auto& key : input.keys) {
         switch (key.kind) {
         case front::KeyKind::character:
-            display.type_character(ebcdic_from_latin1(static_cast<std::uint8_t>(key.character)));
+            display.type_character(
+                emu::ebcdic_from_latin1(static_cast<std::uint8_t>(key.character)));
             break;
         case front::KeyKind::end:
             display.press_end();
@@ -72,7 +73,7 @@ void deliver(const front::WindowInput& input, dev::Display2250& display) {
 } // namespace
 
 Overlay read_overlay(const std::string& path) {
-    std::istringstream text(read_host_file(path, "function-key overlay"));
+    std::istringstream text(emu::read_host_file(path, "function-key overlay"));
     Overlay overlay;
     std::string line;
     int number = 0;
@@ -89,19 +90,19 @@ Overlay read_overlay(const std::string& path) {
             const auto [end, ec] =
                 std::from_chars(line.data(), line.data() + line.size(), code, 16);
             if (ec != std::errc{} || end != line.data() + line.size() || code == 0 || code > 0xFF) {
-                throw InputError(where() + ": the overlay code is two hex digits, 01 to FF");
+                throw emu::InputError(where() + ": the overlay code is two hex digits, 01 to FF");
             }
             overlay.code = static_cast<std::uint8_t>(code);
             continue;
         }
         if (number - 2 >= static_cast<int>(overlay.labels.size())) {
-            throw InputError(where() + ": an overlay has labels for 32 keys");
+            throw emu::InputError(where() + ": an overlay has labels for 32 keys");
         }
         std::replace(line.begin(), line.end(), '|', '\n');
         overlay.labels[static_cast<std::size_t>(number - 2)] = line;
     }
     if (number == 0) {
-        throw InputError("function-key overlay '" + path + "': empty");
+        throw emu::InputError("function-key overlay '" + path + "': empty");
     }
     return overlay;
 }
@@ -113,8 +114,8 @@ std::string write_face_image(const dev::Display2250& display, const std::string&
     return written.ok() ? std::string() : path + ": " + written.error;
 }
 
-std::string run_display_window(dev::Display2250& display, EventLoop& loop, Channel& channel,
-                               const std::optional<Overlay>& overlay,
+std::string run_display_window(dev::Display2250& display, emu::EventLoop& loop,
+                               emu::Channel& channel, const std::optional<Overlay>& overlay,
                                std::optional<std::uint64_t> max_frames) {
     std::string error;
     const auto window = front::DisplayWindow::open(front::WindowOptions{}, error);
@@ -124,7 +125,7 @@ std::string run_display_window(dev::Display2250& display, EventLoop& loop, Chann
     // Emulated time follows the host's clock from here on; this is the front end's pacing,
     // outside the emulator.
     const auto real_start = std::chrono::steady_clock::now();
-    const Ticks emulated_start = loop.now();
+    const emu::Ticks emulated_start = loop.now();
     std::uint64_t shown = 0;
     std::uint64_t frames = 0;
     while (!max_frames || frames < *max_frames) {
@@ -136,11 +137,11 @@ std::string run_display_window(dev::Display2250& display, EventLoop& loop, Chann
         const auto real_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                                  std::chrono::steady_clock::now() - real_start)
                                  .count();
-        loop.run_until(emulated_start + static_cast<Ticks>(real_ns));
+        loop.run_until(emulated_start + static_cast<emu::Ticks>(real_ns));
         while (channel.interruption_pending()) {
-            const Interruption i = channel.accept_interruption();
-            std::cout << "interruption from " << i.device.text() << ": " << describe(i.csw.unit)
-                      << "\n";
+            const emu::Interruption i = channel.accept_interruption();
+            std::cout << "interruption from " << i.device.text() << ": "
+                      << emu::describe(i.csw.unit) << "\n";
         }
         if (display.regenerations() != shown || frames == 0) {
             shown = display.regenerations();
@@ -152,4 +153,4 @@ std::string run_display_window(dev::Display2250& display, EventLoop& loop, Chann
     return "";
 }
 
-} // namespace emu::cli
+} // namespace front::cli

@@ -13,7 +13,7 @@
 #include <string>
 #include <string_view>
 
-namespace emu::cli {
+namespace front::cli {
 
 // A function-key overlay: the card with its 8-bit code punched along the top and a label for
 // each of the 32 keys, as a program's author would have made it.
@@ -34,8 +34,8 @@ std::string write_face_image(const dev::Display2250& display, const std::string&
 // Shows the display live, pacing emulated time to real time, until the window is closed (or,
 // for tests, after max_frames frames). Attention interruptions from the pen and keys are taken
 // off the channel and printed. Returns an error text, empty on success.
-std::string run_display_window(dev::Display2250& display, EventLoop& loop, Channel& channel,
-                               const std::optional<Overlay>& overlay,
+std::string run_display_window(dev::Display2250& display, emu::EventLoop& loop,
+                               emu::Channel& channel, const std::optional<Overlay>& overlay,
                                std::optional<std::uint64_t> max_frames);
 
-} // namespace emu::cli
+} // namespace front::cli

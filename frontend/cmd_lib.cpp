@@ -18,7 +18,7 @@
 #include <iostream>
 #include <sstream>
 
-namespace emu::cli {
+namespace front::cli {
 
 namespace {
 
@@ -63,8 +63,8 @@ IndexId library_of(const std::string& word) {
             return w.index;
         }
     }
-    throw InputError("unknown library '" + word +
-                     "': give UPIC, SPIC, SEQ, ANGT, CC, SCN, FLM or SEQFS");
+    throw emu::InputError("unknown library '" + word +
+                          "': give UPIC, SPIC, SEQ, ANGT, CC, SCN, FLM or SEQFS");
 }
 
 constexpr std::array<LibraryId, anim::library_count> every_library{
@@ -73,7 +73,7 @@ constexpr std::array<LibraryId, anim::library_count> every_library{
     LibraryId::scnt, LibraryId::work, LibraryId::xref};
 
 // "12.345 ms", from integer nanoseconds (time is never a float).
-std::string ms_text(Ticks ns) {
+std::string ms_text(emu::Ticks ns) {
     char text[40];
     std::snprintf(text, sizeof text, "%llu.%03llu MS",
                   static_cast<unsigned long long>(ns / 1'000'000),
@@ -163,17 +163,18 @@ std::string row_name(IndexId index, const IndexRow& row) {
 class PackSession {
 public:
     PackSession(const std::string& path, bool writable)
-        : m_path(path), m_machine(std::make_unique<Installation>(
-                            InstallationConfig{}, HostBindings{.printer_paper = &m_paper,
-                                                               .console_paper = &m_typewriter,
-                                                               .console_keyboard = nullptr})) {
+        : m_path(path),
+          m_machine(std::make_unique<emu::Installation>(
+              emu::InstallationConfig{}, emu::HostBindings{.printer_paper = &m_paper,
+                                                           .console_paper = &m_typewriter,
+                                                           .console_keyboard = nullptr})) {
         m_machine->disk(0).mount(dev::CkdImage::open(
             path, writable ? dev::CkdImage::Access::read_write : dev::CkdImage::Access::read_only));
         try {
             m_services.mount(0);
-        } catch (const InputError& error) {
-            throw InputError("pack " + path + " holds no OS/360 volume (" + error.what() +
-                             "): run m44 pack init");
+        } catch (const emu::InputError& error) {
+            throw emu::InputError("pack " + path + " holds no OS/360 volume (" + error.what() +
+                                  "): run m44 pack init");
         }
         m_volser = m_services.volumes().at(0);
     }
@@ -194,27 +195,27 @@ public:
             try {
                 m_services.close(m_services.open(anim::index_dsname(index)));
                 any = true;
-            } catch (const InputError&) {
+            } catch (const emu::InputError&) {
                 // not there
             }
         }
         if (!any) {
-            throw InputError("PACK " + m_path +
-                             " HOLDS NO ANIMATION LIBRARIES: RUN m44 lib format");
+            throw emu::InputError("PACK " + m_path +
+                                  " HOLDS NO ANIMATION LIBRARIES: RUN m44 lib format");
         }
         m_libraries.open();
     }
 
     anim::Libraries& libraries() { return m_libraries; }
     const std::string& volser() const { return m_volser; }
-    Ticks now() { return m_machine->supervisor().now(); }
+    emu::Ticks now() { return m_machine->supervisor().now(); }
 
 private:
     std::string m_path;
     std::ostringstream m_paper;
     std::ostringstream m_typewriter;
-    std::unique_ptr<Installation> m_machine;
-    DatasetServices m_services{*m_machine};
+    std::unique_ptr<emu::Installation> m_machine;
+    emu::DatasetServices m_services{*m_machine};
     anim::Libraries m_libraries{*m_machine, m_services, 0};
     std::string m_volser;
 };
@@ -226,9 +227,9 @@ int format(const std::vector<std::string>& words) {
         return usage_error("format needs PACK");
     }
     PackSession pack(words[0], true);
-    const Ticks start = pack.now();
+    const emu::Ticks start = pack.now();
     pack.libraries().format();
-    const Ticks took = pack.now() - start;
+    const emu::Ticks took = pack.now() - start;
     std::cout << "m44 lib: the animation libraries formatted on volume " << pack.volser() << " ("
               << words[0] << "):\n";
     for (const IndexId index : anim::all_indexes) {
@@ -428,7 +429,7 @@ int list(const std::vector<std::string>& words) {
     PackSession pack(words[0], false);
     pack.open_libraries();
     const anim::LibraryCounters before = pack.libraries().counters();
-    const Ticks start = pack.now();
+    const emu::Ticks start = pack.now();
     std::unique_ptr<lib::ScratchCore> scratch;
     bool readable = true;
     std::cout << "ANIMATION LIBRARIES ON VOLUME " << pack.volser() << " (" << words[0] << ")\n";
@@ -460,12 +461,12 @@ Target parse_target(IndexId index, const std::string& text) {
         return {text, {}, false};
     }
     if (index != IndexId::upic && index != IndexId::seqfs) {
-        throw InputError("'" + text + "': a " + anim::index_short_name(index) +
-                         " name has no .B part");
+        throw emu::InputError("'" + text + "': a " + anim::index_short_name(index) +
+                              " name has no .B part");
     }
     Target target{text.substr(0, dot), text.substr(dot + 1), true};
     if (target.name2.empty() || target.name2.find('.') != std::string::npos) {
-        throw InputError("'" + text + "': give NAME, NAME.B or .B");
+        throw emu::InputError("'" + text + "': give NAME, NAME.B or .B");
     }
     return target;
 }
@@ -492,12 +493,12 @@ IndexRow resolve(anim::Libraries& libraries, IndexId index, const Target& target
             for (const IndexRow& row : same) {
                 names += (names.empty() ? "" : ", ") + row_name(index, row);
             }
-            throw InputError(std::string(anim::index_item_word(index)) + " " + target.name +
-                             " is ambiguous in " + dsname + ": give one of " + names);
+            throw emu::InputError(std::string(anim::index_item_word(index)) + " " + target.name +
+                                  " is ambiguous in " + dsname + ": give one of " + names);
         }
     }
-    throw InputError(anim::item_text(anim::ItemRef{index, target.name, target.name2}) +
-                     " is not in " + dsname);
+    throw emu::InputError(anim::item_text(anim::ItemRef{index, target.name, target.name2}) +
+                          " is not in " + dsname);
 }
 
 std::string kind_text(IndexId index, std::uint8_t kind) {
@@ -665,7 +666,7 @@ int dump(const std::vector<std::string>& words) {
     pack.open_libraries();
     anim::Libraries& libraries = pack.libraries();
     const anim::LibraryCounters before = libraries.counters();
-    const Ticks start = pack.now();
+    const emu::Ticks start = pack.now();
     const IndexRow row = resolve(libraries, index, target);
     print_row(libraries, index, row, std::cout);
     lib::RawItem item{.library = static_cast<lib::LibraryName>(index),
@@ -699,10 +700,10 @@ int dump(const std::vector<std::string>& words) {
                 }
             }
             if (at.row != row.addr) {
-                throw InputError(std::string(anim::index_dsname(index)) + " row " +
-                                 std::to_string(row.row) + ": ADDR field names row " +
-                                 std::to_string(row.addr) + " of " + anim::index_dsname(picture) +
-                                 ", which is not in use");
+                throw emu::InputError(std::string(anim::index_dsname(index)) + " row " +
+                                      std::to_string(row.row) + ": ADDR field names row " +
+                                      std::to_string(row.addr) + " of " +
+                                      anim::index_dsname(picture) + ", which is not in use");
             }
             print_row(libraries, picture, at, std::cout);
             std::cout << "\n";
@@ -768,4 +769,4 @@ int lib_command(Args args) {
     return usage_error("unknown lib command '" + verb + "'");
 }
 
-} // namespace emu::cli
+} // namespace front::cli

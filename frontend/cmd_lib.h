@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-namespace emu::cli {
+namespace front::cli {
 
 // m44 lib format PACK
 // m44 lib ls PACK [LIBRARY]            LIBRARY: UPIC SPIC SEQ ANGT CC SCN FLM SEQFS
@@ -103,4 +103,4 @@ std::string e_text(double value);
 
 } // namespace lib
 
-} // namespace emu::cli
+} // namespace front::cli

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace emu::cli::lib {
+namespace front::cli::lib {
 
 inline std::string num(long value) {
     return std::to_string(value);
@@ -41,4 +41,4 @@ void decode_table(anim::ArrayArea& area, const RawItem& item, std::ostream& out)
 std::vector<std::string> film_scene_names(anim::ArrayArea& area, const std::string& film,
                                           std::span<const std::uint8_t> bytes);
 
-} // namespace emu::cli::lib
+} // namespace front::cli::lib

@@ -10,17 +10,17 @@
 #include "animsys/core/spic_array.h"
 #include "animsys/core/upic_array.h"
 #include "emulator/core/error.h"
-#include "frontend/cmd_lib.h"
-#include "frontend/cmd_lib_decode.h"
 #include "emulator/hfp/hfp.h"
 #include "emulator/text/ebcdic.h"
+#include "frontend/cmd_lib.h"
+#include "frontend/cmd_lib_decode.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <map>
 #include <sstream>
 
-namespace emu::cli::lib {
+namespace front::cli::lib {
 
 // --- the pieces every decoder uses -----------------------------------------------------------
 
@@ -350,9 +350,10 @@ void decode_frame_set(anim::ArrayArea& area, const RawItem& item, std::ostream& 
 struct ScratchCore::Machine {
     std::ostringstream paper;
     std::ostringstream typewriter;
-    Installation installation{InstallationConfig{}, HostBindings{.printer_paper = &paper,
-                                                                 .console_paper = &typewriter,
-                                                                 .console_keyboard = nullptr}};
+    emu::Installation installation{emu::InstallationConfig{},
+                                   emu::HostBindings{.printer_paper = &paper,
+                                                     .console_paper = &typewriter,
+                                                     .console_keyboard = nullptr}};
     anim::ArrayArea area{installation.supervisor()};
 };
 
@@ -396,4 +397,4 @@ std::vector<std::string> ScratchCore::film_scenes(const std::string& film,
     return film_scene_names(m_machine->area, film, bytes);
 }
 
-} // namespace emu::cli::lib
+} // namespace front::cli::lib

@@ -17,7 +17,7 @@
 #include <memory>
 #include <sstream>
 
-namespace emu::cli {
+namespace front::cli {
 
 int lib_load_command(Args args) {
     const Options options(args, {"--core-map", "--listing"}, {"--replace"});
@@ -33,32 +33,33 @@ int lib_load_command(Args args) {
     const std::string& deck_path = options.words()[1];
     // The deck is checked card by card before the machine is built.
     const std::vector<dev::CardImage> deck =
-        dev::parse_deck(read_host_file(deck_path, "card deck"), deck_path);
+        dev::parse_deck(emu::read_host_file(deck_path, "card deck"), deck_path);
 
     std::ostringstream paper;
-    std::unique_ptr<ReplacingFile> listing;
+    std::unique_ptr<emu::ReplacingFile> listing;
     if (const auto path = options.value("--listing")) {
-        listing = std::make_unique<ReplacingFile>(*path, "listing");
+        listing = std::make_unique<emu::ReplacingFile>(*path, "listing");
     }
-    Installation machine(InstallationConfig{},
-                         HostBindings{.printer_paper = listing ? &listing->stream()
-                                                               : static_cast<std::ostream*>(&paper),
-                                      .console_paper = &std::cout,
-                                      .console_keyboard = nullptr});
+    emu::Installation machine(
+        emu::InstallationConfig{},
+        emu::HostBindings{.printer_paper =
+                              listing ? &listing->stream() : static_cast<std::ostream*>(&paper),
+                          .console_paper = &std::cout,
+                          .console_keyboard = nullptr});
     machine.disk(0).mount(dev::CkdImage::open(pack_path, dev::CkdImage::Access::read_write));
-    DatasetServices services(machine);
+    emu::DatasetServices services(machine);
     try {
         services.mount(0);
-    } catch (const InputError& error) {
-        throw InputError("pack " + pack_path + " holds no OS/360 volume (" + error.what() +
-                         "): run m44 pack init");
+    } catch (const emu::InputError& error) {
+        throw emu::InputError("pack " + pack_path + " holds no OS/360 volume (" + error.what() +
+                              "): run m44 pack init");
     }
     anim::Libraries libraries(machine, services, 0);
     try {
         libraries.open();
-    } catch (const InputError& error) {
-        throw InputError("PACK " + pack_path + " HOLDS NO ANIMATION LIBRARIES (" +
-                         std::string(error.what()) + "): RUN m44 lib format");
+    } catch (const emu::InputError& error) {
+        throw emu::InputError("PACK " + pack_path + " HOLDS NO ANIMATION LIBRARIES (" +
+                              std::string(error.what()) + "): RUN m44 lib format");
     }
     anim::ArrayArea area(machine.supervisor());
     const bool core_map = options.value("--core-map").has_value();
@@ -86,11 +87,11 @@ int lib_load_command(Args args) {
                           std::to_string(area.usage().arrays) + " ARRAYS"));
         const std::string png = *options.value("--core-map");
         if (const auto written = front::write_image(png, image); !written.ok()) {
-            throw InputError("core map " + png + ": " + written.error);
+            throw emu::InputError("core map " + png + ": " + written.error);
         }
         std::cout << "core map drawn in " << png << "\n";
     }
     return report.load ? exit_ok : exit_failure;
 }
 
-} // namespace emu::cli
+} // namespace front::cli

@@ -13,7 +13,7 @@
 
 #include <array>
 
-namespace emu::cli::lib {
+namespace front::cli::lib {
 
 namespace {
 
@@ -155,8 +155,8 @@ void decode_sequence(anim::ArrayArea& area, const RawItem& item, std::ostream& o
     const Loaded guard(area, in_core.handle());
     const std::vector<anim::SequenceEntry> entries = in_core.entries();
     if (entries.size() != 1) {
-        throw InputError("sequence " + item.name + ": the rows hold " + num(entries.size()) +
-                         " entries, not one");
+        throw emu::InputError("sequence " + item.name + ": the rows hold " + num(entries.size()) +
+                              " entries, not one");
     }
     const anim::SequenceEntry& e = entries.front();
     out << "SEQUENCE " << e.name << " (docs/layouts.md section 5)\n";
@@ -388,8 +388,8 @@ void decode_table(anim::ArrayArea& area, const RawItem& item, std::ostream& out)
         static constexpr std::array<anim::ArrayKind, 4> kinds{
             anim::ArrayKind::tcc, anim::ArrayKind::acc, anim::ArrayKind::rcc, anim::ArrayKind::scc};
         if (item.kind < 1 || item.kind > 4) {
-            throw InputError("ANIM.CC.INDEX: control curve " + item.name + ": KIND field " +
-                             num(item.kind) + " is not 1 TCC, 2 ACC, 3 RCC or 4 SCC");
+            throw emu::InputError("ANIM.CC.INDEX: control curve " + item.name + ": KIND field " +
+                                  num(item.kind) + " is not 1 TCC, 2 ACC, 3 RCC or 4 SCC");
         }
         const anim::ArrayKind kind = kinds.at(item.kind - 1U);
         if (item.kind <= 2) {
@@ -403,7 +403,7 @@ void decode_table(anim::ArrayArea& area, const RawItem& item, std::ostream& out)
         decode_film(area, item, out);
         return;
     default:
-        throw InputError("no table decoder for this library");
+        throw emu::InputError("no table decoder for this library");
     }
 }
 
@@ -418,4 +418,4 @@ std::vector<std::string> film_scene_names(anim::ArrayArea& area, const std::stri
     return out;
 }
 
-} // namespace emu::cli::lib
+} // namespace front::cli::lib

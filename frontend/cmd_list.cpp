@@ -1,15 +1,15 @@
 // `m44 list`: the installation's first demonstration: list a card deck on the 1403 and report
 // the emulated times (the LIST program, emulator/jobs/list_job.h).
 #include "emulator/core/host_file.h"
-#include "frontend/commands.h"
 #include "emulator/jobs/list_job.h"
+#include "frontend/commands.h"
 #include "tapes/embedded_decks.h"
 
 #include <iostream>
 #include <memory>
 #include <sstream>
 
-namespace emu::cli {
+namespace front::cli {
 
 int list_command(Args args) {
     const Options options(args, {"--deck", "--listing", "--storage", "--console-script"}, {});
@@ -25,22 +25,22 @@ int list_command(Args args) {
     std::vector<dev::CardImage> deck;
     if (const auto path = options.value("--deck")) {
         deck_name = *path;
-        deck = dev::parse_deck(read_host_file(*path, "card deck"), *path);
+        deck = dev::parse_deck(emu::read_host_file(*path, "card deck"), *path);
     } else {
-        deck = dev::parse_deck(embedded_demo_deck(), deck_name);
+        deck = dev::parse_deck(emu::embedded_demo_deck(), deck_name);
     }
 
     // The listing replaces its file only when the job has ended well.
     std::ostringstream paper;
-    std::unique_ptr<ReplacingFile> listing;
+    std::unique_ptr<emu::ReplacingFile> listing;
     if (const auto path = options.value("--listing")) {
-        listing = std::make_unique<ReplacingFile>(*path, "listing");
+        listing = std::make_unique<emu::ReplacingFile>(*path, "listing");
     }
-    HostBindings host{.printer_paper =
-                          listing ? &listing->stream() : static_cast<std::ostream*>(&paper),
-                      .console_paper = &std::cout,
-                      .console_keyboard = nullptr};
-    Installation installation(*config, host);
+    emu::HostBindings host{.printer_paper =
+                               listing ? &listing->stream() : static_cast<std::ostream*>(&paper),
+                           .console_paper = &std::cout,
+                           .console_keyboard = nullptr};
+    emu::Installation installation(*config, host);
     // The operator's replies: a script file (checked line by line), or "-" for the terminal.
     if (const auto script = options.value("--console-script")) {
         if (*script == "-") {
@@ -50,7 +50,7 @@ int list_command(Args args) {
         }
     }
     std::cout << installation.describe() << "\n1052 console:\n";
-    const ListJobReport report = run_list_job(installation, deck, deck_name);
+    const emu::ListJobReport report = run_list_job(installation, deck, deck_name);
     installation.printer().flush();
     if (listing) {
         listing->commit();
@@ -65,4 +65,4 @@ int list_command(Args args) {
     return exit_ok;
 }
 
-} // namespace emu::cli
+} // namespace front::cli

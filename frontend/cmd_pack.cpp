@@ -18,7 +18,7 @@
 #include <iostream>
 #include <sstream>
 
-namespace emu::cli {
+namespace front::cli {
 
 namespace {
 
@@ -53,8 +53,8 @@ std::uint32_t number_option(const Options& options, std::string_view name, std::
     }
     const auto value = parse_number(*text);
     if (!value || *value > max) {
-        throw ConfigError(std::string(name) + " " + *text + ": give a number 0-" +
-                          std::to_string(max));
+        throw emu::ConfigError(std::string(name) + " " + *text + ": give a number 0-" +
+                               std::to_string(max));
     }
     return *value;
 }
@@ -65,12 +65,12 @@ int init(const std::vector<std::string>& words, const Options& options) {
     }
     const std::filesystem::path pack = words[0];
     if (std::filesystem::exists(pack)) {
-        throw ConfigError("pack '" + pack.string() + "' already exists; init makes a new one");
+        throw emu::ConfigError("pack '" + pack.string() + "' already exists; init makes a new one");
     }
     const auto vtoc = static_cast<std::uint16_t>(
         number_option(options, "--vtoc-tracks", emu::dasd::Volume::default_vtoc_tracks, 19));
     if (auto problem = emu::dasd::volser_problem(words[1])) {
-        throw ConfigError(*problem);
+        throw emu::ConfigError(*problem);
     }
     // Built beside the target and renamed when complete: a kill leaves no half volume.
     std::filesystem::path building = pack;
@@ -161,12 +161,12 @@ std::vector<Bytes> make_blocks(const std::string& host, const std::string& what,
     if (binary) {
         const std::size_t size = format == emu::dasd::recfm_u ? a.blksize : a.lrecl;
         if (format == emu::dasd::recfm_v) {
-            throw ConfigError("--binary is for RECFM F, FB or U");
+            throw emu::ConfigError("--binary is for RECFM F, FB or U");
         }
         if (format == emu::dasd::recfm_f && host.size() % size != 0) {
-            throw InputError(what + ": " + std::to_string(host.size()) +
-                             " bytes are not a whole number of " + std::to_string(size) +
-                             "-byte records");
+            throw emu::InputError(what + ": " + std::to_string(host.size()) +
+                                  " bytes are not a whole number of " + std::to_string(size) +
+                                  "-byte records");
         }
         for (std::size_t at = 0; at < host.size(); at += size) {
             const std::string_view part = std::string_view(host).substr(at, size);
@@ -175,32 +175,32 @@ std::vector<Bytes> make_blocks(const std::string& host, const std::string& what,
     } else {
         const std::vector<std::string> lines = host_lines(host);
         for (std::size_t n = 0; n < lines.size(); ++n) {
-            const EbcdicConversion converted = to_ebcdic_strict(lines[n]);
+            const emu::EbcdicConversion converted = emu::to_ebcdic_strict(lines[n]);
             const std::string place = what + " line " + std::to_string(n + 1);
             if (!converted.ok()) {
-                throw InputError(place + " column " + std::to_string(converted.bad_index + 1) +
-                                 ": " + describe_ebcdic_error(converted));
+                throw emu::InputError(place + " column " + std::to_string(converted.bad_index + 1) +
+                                      ": " + emu::describe_ebcdic_error(converted));
             }
             Bytes record = converted.bytes;
             if (format == emu::dasd::recfm_f) {
                 if (record.size() > a.lrecl) {
-                    throw InputError(place + " is " + std::to_string(record.size()) +
-                                     " characters; LRECL is " + std::to_string(a.lrecl));
+                    throw emu::InputError(place + " is " + std::to_string(record.size()) +
+                                          " characters; LRECL is " + std::to_string(a.lrecl));
                 }
                 record.resize(a.lrecl, 0x40);
             } else if (format == emu::dasd::recfm_v) {
                 if (record.size() + 4 > a.lrecl) {
-                    throw InputError(place + " is " + std::to_string(record.size()) +
-                                     " characters; LRECL " + std::to_string(a.lrecl) + " holds " +
-                                     std::to_string(a.lrecl - 4));
+                    throw emu::InputError(place + " is " + std::to_string(record.size()) +
+                                          " characters; LRECL " + std::to_string(a.lrecl) +
+                                          " holds " + std::to_string(a.lrecl - 4));
                 }
                 Bytes rdw = with_length(static_cast<std::uint16_t>(record.size() + 4));
                 record.insert(record.begin(), rdw.begin(), rdw.end());
             } else {
                 if (record.empty() || record.size() > a.blksize) {
-                    throw InputError(place + " is " + std::to_string(record.size()) +
-                                     " characters; RECFM U blocks are 1-" +
-                                     std::to_string(a.blksize));
+                    throw emu::InputError(place + " is " + std::to_string(record.size()) +
+                                          " characters; RECFM U blocks are 1-" +
+                                          std::to_string(a.blksize));
                 }
             }
             records.push_back(std::move(record));
@@ -232,14 +232,14 @@ emu::dasd::DatasetAttributes attributes_from(const Options& options, bool binary
     const std::string recfm = options.value("--recfm").value_or(binary ? "U" : "FB");
     const auto parsed = emu::dasd::parse_recfm(recfm);
     if (!parsed) {
-        throw ConfigError("--recfm " + recfm + ": give F, FB, V, VB or U");
+        throw emu::ConfigError("--recfm " + recfm + ": give F, FB, V, VB or U");
     }
     a.recfm = *parsed;
     const std::uint8_t format = a.recfm & emu::dasd::recfm_format_mask;
     const bool blocked = (a.recfm & emu::dasd::recfm_blocked) != 0;
     const std::uint32_t lrecl_default = format == emu::dasd::recfm_f   ? 80
                                         : format == emu::dasd::recfm_v ? 255
-                                                                  : 0;
+                                                                       : 0;
     a.lrecl = static_cast<std::uint16_t>(number_option(options, "--lrecl", lrecl_default, 32760));
     std::uint32_t blksize = 0;
     if (format == emu::dasd::recfm_f) {
@@ -258,11 +258,11 @@ int put(const std::vector<std::string>& words, const Options& options) {
         return usage_error("put needs PACK, DSNAME and HOSTFILE");
     }
     if (auto problem = emu::dasd::dataset_name_problem(words[1])) {
-        throw InputError(*problem);
+        throw emu::InputError(*problem);
     }
     const bool binary = options.flag("--binary");
     emu::dasd::DatasetAttributes attributes = attributes_from(options, binary);
-    const std::string host = read_host_file(words[2], "host file");
+    const std::string host = emu::read_host_file(words[2], "host file");
     dev::CkdImage image = dev::CkdImage::open(words[0]);
     emu::dasd::ImageVolumeStore store(image);
     emu::dasd::Volume volume(store);
@@ -271,7 +271,7 @@ int put(const std::vector<std::string>& words, const Options& options) {
     emu::dasd::SpaceRequest space;
     const std::string unit = options.value("--space").value_or("TRK");
     if (unit != "TRK" && unit != "CYL") {
-        throw ConfigError("--space " + unit + ": give TRK or CYL");
+        throw emu::ConfigError("--space " + unit + ": give TRK or CYL");
     }
     space.unit = unit == "CYL" ? emu::dasd::SpaceUnit::cylinders : emu::dasd::SpaceUnit::tracks;
     const auto member = options.value("--member");
@@ -283,7 +283,7 @@ int put(const std::vector<std::string>& words, const Options& options) {
         return exit_ok;
     }
     if (auto problem = emu::dasd::member_name_problem(*member)) {
-        throw InputError(*problem);
+        throw emu::InputError(*problem);
     }
     if (const auto existing = volume.find(words[1])) {
         // An existing PDS keeps its DCB: the member is blocked by it.
@@ -303,8 +303,9 @@ int put(const std::vector<std::string>& words, const Options& options) {
         const std::uint32_t needed =
             1 + space.directory_blocks / 17 +
             static_cast<std::uint32_t>(blocks.size() + 1 + per_track - 1) / per_track;
-        space.primary = number_option(
-            options, "--primary", space.unit == emu::dasd::SpaceUnit::cylinders ? 1 : needed + 10, 4000);
+        space.primary =
+            number_option(options, "--primary",
+                          space.unit == emu::dasd::SpaceUnit::cylinders ? 1 : needed + 10, 4000);
         space.secondary = number_option(options, "--secondary", 10, 4000);
         volume.allocate(words[1], attributes, space);
     }
@@ -317,7 +318,7 @@ int put(const std::vector<std::string>& words, const Options& options) {
 std::string text_of(const std::vector<Bytes>& blocks, const emu::dasd::Format1Dscb& f1) {
     std::string out;
     auto line = [&](std::span<const std::uint8_t> record) {
-        std::string text = from_ebcdic_to_utf8(record);
+        std::string text = emu::from_ebcdic_to_utf8(record);
         while (!text.empty() && text.back() == ' ') {
             text.pop_back();
         }
@@ -335,8 +336,8 @@ std::string text_of(const std::vector<Bytes>& blocks, const emu::dasd::Format1Ds
             while (at + 4 <= block.size()) {
                 const std::size_t rdw = emu::dasd::get_u16(all.subspan(at, 2));
                 if (rdw < 4 || at + rdw > block.size()) {
-                    throw InputError(f1.dsname + ": a RECFM V record whose RDW is " +
-                                     std::to_string(rdw));
+                    throw emu::InputError(f1.dsname + ": a RECFM V record whose RDW is " +
+                                          std::to_string(rdw));
                 }
                 line(all.subspan(at + 4, rdw - 4));
                 at += rdw;
@@ -367,11 +368,11 @@ int get(const std::vector<std::string>& words, const Options& options) {
     volume.set_today(host_today());
     const auto dataset = volume.find(dsname);
     if (!dataset) {
-        throw InputError("dataset " + dsname + " is not on volume " + volume.label().volser);
+        throw emu::InputError("dataset " + dsname + " is not on volume " + volume.label().volser);
     }
     const std::vector<Bytes> blocks =
         member ? volume.read_member(dsname, *member) : volume.read_sequential(dsname);
-    ReplacingFile out(words[2], "host file");
+    emu::ReplacingFile out(words[2], "host file");
     if (options.flag("--binary")) {
         for (const Bytes& block : blocks) {
             out.stream().write(reinterpret_cast<const char*>(block.data()),
@@ -438,4 +439,4 @@ int pack_command(Args args) {
     }
 }
 
-} // namespace emu::cli
+} // namespace front::cli

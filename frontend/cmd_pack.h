@@ -8,7 +8,7 @@
 
 #include "frontend/commands.h"
 
-namespace emu::cli {
+namespace front::cli {
 
 // m44 pack init PACK VOLSER [--owner NAME] [--vtoc-tracks N] [--alternates]
 // m44 pack ls PACK
@@ -19,4 +19,4 @@ namespace emu::cli {
 // m44 pack check PACK
 int pack_command(Args args);
 
-} // namespace emu::cli
+} // namespace front::cli

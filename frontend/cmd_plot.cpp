@@ -10,7 +10,7 @@
 #include <iomanip>
 #include <iostream>
 
-namespace emu::cli {
+namespace front::cli {
 
 namespace {
 
@@ -27,9 +27,9 @@ std::optional<int> parse_int(std::string_view text) {
     return value;
 }
 
-std::string ms(Ticks ns) {
+std::string ms(emu::Ticks ns) {
     std::ostringstream out;
-    out << std::fixed << std::setprecision(3) << static_cast<double>(ns) / ns_per_ms << " ms";
+    out << std::fixed << std::setprecision(3) << static_cast<double>(ns) / emu::ns_per_ms << " ms";
     return out.str();
 }
 
@@ -122,4 +122,4 @@ int plot_command(Args args) {
     return exit_ok;
 }
 
-} // namespace emu::cli
+} // namespace front::cli

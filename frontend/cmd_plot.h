@@ -4,10 +4,10 @@
 
 #include "frontend/commands.h"
 
-namespace emu::cli {
+namespace front::cli {
 
 // m44 plot TAPE OUTDIR [--tiff] [--fine N] [--lens 16mm|35mm|TV|full] [--raster 1024|4096]
 //                      [--negative] [--contact-sheet] [--mp4]
 int plot_command(Args args);
 
-} // namespace emu::cli
+} // namespace front::cli

@@ -26,7 +26,7 @@
 #include <sstream>
 #include <thread>
 
-namespace emu::cli {
+namespace front::cli {
 
 namespace {
 
@@ -54,7 +54,7 @@ public:
         if (const auto written =
                 front::write_image(path.string(), front::frame_face(face, bezel_pixels));
             !written.ok()) {
-            throw ConfigError("2250 face " + path.string() + ": " + written.error);
+            throw emu::ConfigError("2250 face " + path.string() + ": " + written.error);
         }
         if (m_window != nullptr && !m_closed) {
             m_window->show(*picture.face, front::FunctionKeyboardView{});
@@ -92,7 +92,7 @@ private:
 };
 
 void write_text(const std::filesystem::path& path, const std::string& text) {
-    ReplacingFile file(path.string(), "report");
+    emu::ReplacingFile file(path.string(), "report");
     file.stream() << text;
     file.commit();
 }
@@ -102,7 +102,7 @@ void write_core_map(const std::filesystem::path& path, const anim::CoreSnapshot&
         snapshot, "CORE MAP " + snapshot.when + ": " + std::to_string(snapshot.usage.arrays) +
                       " ARRAYS, " + std::to_string(snapshot.usage.in_use) + " BYTES"));
     if (const auto written = front::write_image(path.string(), image); !written.ok()) {
-        throw ConfigError("core map " + path.string() + ": " + written.error);
+        throw emu::ConfigError("core map " + path.string() + ": " + written.error);
     }
 }
 
@@ -140,9 +140,9 @@ int run_command(Args args) {
     std::vector<dev::CardImage> deck;
     if (const auto path = options.value("--deck")) {
         deck_name = *path;
-        deck = dev::parse_deck(read_host_file(*path, "card deck"), *path);
+        deck = dev::parse_deck(emu::read_host_file(*path, "card deck"), *path);
     } else {
-        deck = dev::parse_deck(embedded_manwoman_deck(), deck_name);
+        deck = dev::parse_deck(emu::embedded_manwoman_deck(), deck_name);
     }
 
     const std::filesystem::path out = options.value("--out").value_or("m44-out");
@@ -161,17 +161,17 @@ int run_command(Args args) {
     }
 
     std::ostringstream paper;
-    HostBindings host{
+    emu::HostBindings host{
         .printer_paper = &paper, .console_paper = &std::cout, .console_keyboard = nullptr};
-    Installation installation(*config, host);
+    emu::Installation installation(*config, host);
     std::cout << installation.describe() << "\n1052 console:\n";
     installation.disk(0).mount(dev::CkdImage::open(pack_path));
-    DatasetServices services(installation);
+    emu::DatasetServices services(installation);
     services.mount(0);
     anim::Libraries libraries(installation, services, 0);
-    const Ticks format_start = installation.supervisor().now();
+    const emu::Ticks format_start = installation.supervisor().now();
     libraries.format();
-    const Ticks format_ns = installation.supervisor().now() - format_start;
+    const emu::Ticks format_ns = installation.supervisor().now() - format_start;
     anim::ArrayArea area(installation.supervisor());
 
     std::unique_ptr<front::DisplayWindow> window;
@@ -226,4 +226,4 @@ int run_command(Args args) {
     return report.load.load ? exit_ok : exit_failure;
 }
 
-} // namespace emu::cli
+} // namespace front::cli

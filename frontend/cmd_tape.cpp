@@ -18,7 +18,7 @@
 #include <iostream>
 #include <sstream>
 
-namespace emu::cli {
+namespace front::cli {
 
 namespace {
 
@@ -101,7 +101,7 @@ int init(Args args) {
         {.data = {}, .tape_mark = true},
     };
     const std::vector<std::uint8_t> bytes = dev::AwsTape::encode(records);
-    ReplacingFile out(path, "AWS tape image");
+    emu::ReplacingFile out(path, "AWS tape image");
     out.stream().write(reinterpret_cast<const char*>(bytes.data()),
                        static_cast<std::streamsize>(bytes.size()));
     out.commit();
@@ -172,9 +172,9 @@ block_records(const std::string& bytes, const Blocking& blocking, const std::str
     const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.data());
     if (blocking.recfm == 'F' || blocking.recfm == 'U') {
         if (blocking.recfm == 'F' && bytes.size() % blocking.lrecl != 0) {
-            throw InputError("host file '" + host + "' holds " + std::to_string(bytes.size()) +
-                             " bytes, not a whole number of " + std::to_string(blocking.lrecl) +
-                             "-byte records");
+            throw emu::InputError("host file '" + host + "' holds " + std::to_string(bytes.size()) +
+                                  " bytes, not a whole number of " +
+                                  std::to_string(blocking.lrecl) + "-byte records");
         }
         for (std::size_t at = 0; at < bytes.size(); at += blocking.blksize) {
             const std::size_t n = std::min<std::size_t>(blocking.blksize, bytes.size() - at);
@@ -198,17 +198,17 @@ block_records(const std::string& bytes, const Blocking& blocking, const std::str
     std::size_t record = 1;
     while (at < bytes.size()) {
         if (bytes.size() - at < 4) {
-            throw InputError("host file '" + host + "', record " + std::to_string(record) +
-                             " at byte " + std::to_string(at) + ": a truncated RDW");
+            throw emu::InputError("host file '" + host + "', record " + std::to_string(record) +
+                                  " at byte " + std::to_string(at) + ": a truncated RDW");
         }
         const std::uint32_t length = (std::uint32_t{data[at]} << 8) | data[at + 1];
         if (length < 5 || length > blocking.lrecl || data[at + 2] != 0 || data[at + 3] != 0 ||
             length > bytes.size() - at) {
-            throw InputError("host file '" + host + "', record " + std::to_string(record) +
-                             " at byte " + std::to_string(at) + ": RDW length " +
-                             std::to_string(length) + " is not 5 to LRECL " +
-                             std::to_string(blocking.lrecl) +
-                             " with zero bytes 2-3 within the file");
+            throw emu::InputError("host file '" + host + "', record " + std::to_string(record) +
+                                  " at byte " + std::to_string(at) + ": RDW length " +
+                                  std::to_string(length) + " is not 5 to LRECL " +
+                                  std::to_string(blocking.lrecl) +
+                                  " with zero bytes 2-3 within the file");
         }
         if (!blocking.blocked || block.size() + 4 + length > blocking.blksize) {
             close_block();
@@ -321,7 +321,7 @@ int put(Args args) {
         created = *date;
     }
     // Everything is read and checked before the tape is opened for writing.
-    const auto blocks = block_records(read_host_file(host, "host file"), *blocking, host);
+    const auto blocks = block_records(emu::read_host_file(host, "host file"), *blocking, host);
     dev::AwsTape tape = dev::AwsTape::open(path, dev::AwsTape::Access::read_write);
     const dev::TapeDirectory directory = dev::read_directory(tape);
     if (!directory.labelled()) {
@@ -365,7 +365,7 @@ int get(Args args) {
     }
     const dev::TapeFile& file = directory.files[*number - 1];
     const bool variable = file.hdr2 && file.hdr2->recfm == 'V';
-    ReplacingFile out(args[3], "host file");
+    emu::ReplacingFile out(args[3], "host file");
     tape.seek(file.first_block);
     std::vector<std::uint8_t> block;
     for (std::size_t i = 0; i < file.blocks; ++i) {
@@ -375,10 +375,10 @@ int get(Args args) {
             // Strip the block descriptor word; the records keep their RDWs.
             const std::size_t bdw = block.size() >= 4 ? (std::size_t{block[0]} << 8) | block[1] : 0;
             if (bdw != block.size()) {
-                throw InputError("tape '" + args[1] + "', block " +
-                                 std::to_string(file.first_block + i + 1) + ": BDW " +
-                                 std::to_string(bdw) + " but the block holds " +
-                                 std::to_string(block.size()) + " bytes");
+                throw emu::InputError("tape '" + args[1] + "', block " +
+                                      std::to_string(file.first_block + i + 1) + ": BDW " +
+                                      std::to_string(bdw) + " but the block holds " +
+                                      std::to_string(block.size()) + " bytes");
             }
             from = 4;
         }
@@ -417,4 +417,4 @@ int tape_command(Args args) {
     return usage_error("unknown tape subcommand '" + args[0] + "'");
 }
 
-} // namespace emu::cli
+} // namespace front::cli

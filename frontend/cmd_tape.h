@@ -7,7 +7,7 @@
 
 #include "frontend/commands.h"
 
-namespace emu::cli {
+namespace front::cli {
 
 // m44 tape init TAPE VOLSER [--owner NAME]
 // m44 tape ls TAPE
@@ -16,4 +16,4 @@ namespace emu::cli {
 // m44 tape get TAPE FILENO HOSTFILE
 int tape_command(Args args);
 
-} // namespace emu::cli
+} // namespace front::cli

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-namespace emu::cli {
+namespace front::cli {
 
 using Args = std::span<const std::string>;
 
@@ -41,8 +41,8 @@ private:
 
 // The installation the options describe (--storage); nothing, after telling the user, when an
 // option is wrong.
-std::optional<InstallationConfig> installation_config(const Options& options,
-                                                      std::string_view command);
+std::optional<emu::InstallationConfig> installation_config(const Options& options,
+                                                           std::string_view command);
 
 // A whole number with nothing after it; nothing for anything else.
 std::optional<std::uint32_t> parse_number(std::string_view text);
@@ -63,4 +63,4 @@ inline constexpr int exit_ok = 0;
 inline constexpr int exit_failure = 1;
 inline constexpr int exit_usage = 2;
 
-} // namespace emu::cli
+} // namespace front::cli

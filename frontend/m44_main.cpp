@@ -18,7 +18,7 @@ struct Subcommand {
     std::string_view name;
     std::string_view usage;
     std::string_view summary;
-    int (*run)(emu::cli::Args);
+    int (*run)(front::cli::Args);
 };
 
 constexpr Subcommand subcommands[] = {
@@ -30,50 +30,50 @@ constexpr Subcommand subcommands[] = {
                 "fresh pack, RUN mapped onto WOMAN, both shown frame by frame on the 2250 and "
                 "filmed on the 835, the per-frame report and the core map; images in DIR "
                 "(m44-out)",
-     .run = emu::cli::run_command},
+     .run = front::cli::run_command},
     {.name = "list",
      .usage = "list [--deck FILE] [--listing FILE] [--storage SIZE] [--console-script FILE|-]",
      .summary = "the first demonstration: list a card deck (the embedded demo deck by default) "
                 "on the 1403, with the emulated times",
-     .run = emu::cli::list_command},
+     .run = front::cli::list_command},
     {.name = "config",
      .usage = "config [--storage SIZE]",
      .summary = "print the installation's configuration chart and core map, and validate it",
-     .run = emu::cli::config_command},
+     .run = front::cli::config_command},
     {.name = "plot",
      .usage = "plot TAPE OUTDIR [--tiff] [--fine N] [--lens 16mm|35mm|TV|full] "
               "[--raster 1024|4096] [--negative] [--contact-sheet] [--mp4]",
      .summary = "turn a CalComp 835 plot tape into film: frame images, a contact sheet, an MP4",
-     .run = emu::cli::plot_command},
+     .run = front::cli::plot_command},
     {.name = "pack",
      .usage = "pack init PACK VOLSER | pack ls PACK | pack put PACK DSNAME HOSTFILE | "
               "pack get PACK DSNAME[(MEMBER)] HOSTFILE | pack check PACK",
      .summary = "make, list, fill, read and check OS/360 volumes on 2314 pack images "
                 "(Hercules CKD), as the operator's utilities did",
-     .run = emu::cli::pack_command},
+     .run = front::cli::pack_command},
     {.name = "tape",
      .usage = "tape init TAPE VOLSER | tape ls TAPE | tape put TAPE DSNAME HOSTFILE | "
               "tape get TAPE FILENO HOSTFILE",
      .summary = "make, list, fill and read 2400 tape images (AWS format, IBM standard labels), "
                 "as the operator's utilities did",
-     .run = emu::cli::tape_command},
+     .run = front::cli::tape_command},
     {.name = "display",
      .usage = "display BUFFERFILE [--strokes] [--png OUT] [--window [--overlay FILE]]",
      .summary = "load a raw 2250 buffer image through a channel program, regenerate it, and "
                 "report bytes, times, refresh rate and flicker",
-     .run = emu::cli::display_command},
+     .run = front::cli::display_command},
     {.name = "lib",
      .usage = "lib format PACK | lib ls PACK [LIBRARY] | lib dump PACK LIBRARY NAME[.B] | "
               "lib load PACK DECK [--replace] [--core-map PNG] [--listing FILE]",
      .summary = "the librarian's view of the animation libraries on a 2314 pack: allocate "
                 "them, list their indexes as the 2250 screens do, dump one item decoded, "
                 "load a card deck of items (the batch input) with its core map",
-     .run = emu::cli::lib_command},
+     .run = front::cli::lib_command},
     {.name = "deck",
      .usage = "deck check FILE | deck punch FILE OUT",
      .summary = "check a card deck (80 columns, EBCDIC characters), or punch it into 80-byte "
                 "EBCDIC card images",
-     .run = emu::cli::deck_command},
+     .run = front::cli::deck_command},
 };
 
 void print_help() {
@@ -92,22 +92,22 @@ int main(int argc, char** argv) {
     const std::vector<std::string> args(argv + 1, argv + argc);
     if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
         print_help();
-        return emu::cli::exit_ok;
+        return front::cli::exit_ok;
     }
     if (args[0] == "--version") {
         std::cout << "m44 0.1.0\n";
-        return emu::cli::exit_ok;
+        return front::cli::exit_ok;
     }
     for (const auto& s : subcommands) {
         if (args[0] == s.name) {
             try {
-                return s.run(emu::cli::Args(args).subspan(1));
+                return s.run(front::cli::Args(args).subspan(1));
             } catch (const std::exception& error) {
                 std::cerr << "m44 " << s.name << ": " << error.what() << "\n";
-                return emu::cli::exit_failure;
+                return front::cli::exit_failure;
             }
         }
     }
     std::cerr << "m44: unknown subcommand '" << args[0] << "'; m44 --help lists them\n";
-    return emu::cli::exit_usage;
+    return front::cli::exit_usage;
 }

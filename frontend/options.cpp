@@ -6,7 +6,7 @@
 #include <chrono>
 #include <iostream>
 
-namespace emu::cli {
+namespace front::cli {
 
 Options::Options(Args args, std::vector<std::string_view> valued,
                  std::vector<std::string_view> flags) {
@@ -61,9 +61,9 @@ bool Options::usable(std::string_view command) const {
     return true;
 }
 
-std::optional<InstallationConfig> installation_config(const Options& options,
-                                                      std::string_view command) {
-    InstallationConfig config;
+std::optional<emu::InstallationConfig> installation_config(const Options& options,
+                                                           std::string_view command) {
+    emu::InstallationConfig config;
     if (const auto size = options.value("--storage")) {
         const auto bytes = parse_storage_size(*size);
         if (!bytes) {
@@ -107,4 +107,4 @@ std::optional<std::uint32_t> parse_storage_size(std::string_view text) {
     return value * multiplier;
 }
 
-} // namespace emu::cli
+} // namespace front::cli

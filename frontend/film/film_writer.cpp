@@ -17,7 +17,7 @@
 
 extern char** environ;
 
-namespace emu::front {
+namespace front {
 
 namespace {
 
@@ -103,7 +103,7 @@ std::string duration_text(double seconds) {
 Image render_frame(const dev::FilmFrame& frame, int fine, FilmLook look,
                    const FilmExposure& exposure) {
     if (fine < 1 || fine > max_fine) {
-        throw ConfigError("film: --fine " + std::to_string(fine) + " must be 1 to 8");
+        throw emu::ConfigError("film: --fine " + std::to_string(fine) + " must be 1 to 8");
     }
     const dev::LensMask mask = dev::LensMask::for_lens(frame.lens);
     const double px_per_unit = static_cast<double>(frame.raster) * fine / dev::plot_units;
@@ -246,13 +246,14 @@ std::optional<std::filesystem::path> find_on_path(std::string_view program) {
 
 FilmWriter::FilmWriter(FilmWriterOptions options) : m_options(std::move(options)) {
     if (m_options.fine < 1 || m_options.fine > max_fine) {
-        throw ConfigError("film: --fine " + std::to_string(m_options.fine) + " must be 1 to 8");
+        throw emu::ConfigError("film: --fine " + std::to_string(m_options.fine) +
+                               " must be 1 to 8");
     }
     std::error_code ec;
     std::filesystem::create_directories(m_options.folder, ec);
     if (ec || !std::filesystem::is_directory(m_options.folder)) {
-        throw ConfigError("film: cannot make the output folder '" + m_options.folder.string() +
-                          "'" + (ec ? ": " + ec.message() : ""));
+        throw emu::ConfigError("film: cannot make the output folder '" + m_options.folder.string() +
+                               "'" + (ec ? ": " + ec.message() : ""));
     }
     m_started = m_last_report = std::chrono::steady_clock::now();
 }
@@ -269,8 +270,8 @@ std::filesystem::path FilmWriter::write(const dev::FilmFrame& frame) {
     const std::filesystem::path path = frame_path(frame.number);
     const ImageFileResult result = write_image(path.string(), image, m_options.format);
     if (!result.ok()) {
-        throw ConfigError("film: frame " + std::to_string(frame.number) + ": cannot write '" +
-                          path.string() + "': " + result.error);
+        throw emu::ConfigError("film: frame " + std::to_string(frame.number) + ": cannot write '" +
+                               path.string() + "': " + result.error);
     }
     m_lens = frame.lens;
     ++m_summary.frames;
@@ -329,8 +330,8 @@ FilmSummary FilmWriter::finish() {
             (m_options.format == ImageFormat::tiff ? "contact_sheet.tif" : "contact_sheet.png");
         const ImageFileResult result = write_image(path.string(), sheet, m_options.format);
         if (!result.ok()) {
-            throw ConfigError("film: cannot write the contact sheet '" + path.string() +
-                              "': " + result.error);
+            throw emu::ConfigError("film: cannot write the contact sheet '" + path.string() +
+                                   "': " + result.error);
         }
         m_summary.contact_sheet = path;
         if (m_summary.frames > m_options.contact_sheet_limit) {
@@ -391,4 +392,4 @@ FilmSummary FilmWriter::finish() {
     return m_summary;
 }
 
-} // namespace emu::front
+} // namespace front

@@ -20,7 +20,7 @@
 #include <string_view>
 #include <vector>
 
-namespace emu::front {
+namespace front {
 
 // print: the projection print (bright lines on black, as the film was shown and as the tube
 // face looked); negative: the camera original (dark lines on clear base).
@@ -100,4 +100,4 @@ private:
     bool m_finished = false;
 };
 
-} // namespace emu::front
+} // namespace front

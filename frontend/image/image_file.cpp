@@ -6,7 +6,7 @@
 #include <cctype>
 #include <cstdlib>
 
-namespace emu::front {
+namespace front {
 
 namespace {
 
@@ -107,4 +107,4 @@ bool images_match(const Image& a, const Image& b, int threshold, double max_frac
     return d.same_shape && d.fraction() <= max_fraction;
 }
 
-} // namespace emu::front
+} // namespace front

@@ -7,7 +7,7 @@
 
 #include <string>
 
-namespace emu::front {
+namespace front {
 
 enum class ImageFormat {
     from_extension, // .tif/.tiff = TIFF, anything else PNG
@@ -49,4 +49,4 @@ ImageDifference compare_images(const Image& a, const Image& b, int threshold);
 // True when the shapes match and at most max_fraction of the pixels differ beyond threshold.
 bool images_match(const Image& a, const Image& b, int threshold, double max_fraction);
 
-} // namespace emu::front
+} // namespace front

@@ -2,18 +2,18 @@
 // core_map_view.h.
 #include "frontend/lib/core_map_view.h"
 
-namespace emu::front {
+namespace front {
 
 namespace {
 
-int area_colour(CoreAreaKind kind) {
+int area_colour(emu::CoreAreaKind kind) {
     switch (kind) {
-    case CoreAreaKind::permanent:
-    case CoreAreaKind::resident:
+    case emu::CoreAreaKind::permanent:
+    case emu::CoreAreaKind::resident:
         return 1;
-    case CoreAreaKind::overlay:
+    case emu::CoreAreaKind::overlay:
         return 2;
-    case CoreAreaKind::arrays:
+    case emu::CoreAreaKind::arrays:
         return 3;
     }
     return 1;
@@ -48,7 +48,7 @@ CoreMapPicture core_map_picture(const anim::CoreSnapshot& snapshot, const std::s
     CoreMapPicture picture;
     picture.title = title;
     picture.storage_bytes = snapshot.storage_bytes;
-    for (const CoreArea& a : snapshot.areas) {
+    for (const emu::CoreArea& a : snapshot.areas) {
         picture.areas.push_back({.origin = a.origin,
                                  .length = a.length,
                                  .used = a.used,
@@ -85,4 +85,4 @@ CoreMapPicture core_map_picture(const anim::CoreSnapshot& snapshot, const std::s
     return picture;
 }
 
-} // namespace emu::front
+} // namespace front

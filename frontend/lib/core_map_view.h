@@ -8,8 +8,8 @@
 
 #include <string>
 
-namespace emu::front {
+namespace front {
 
 CoreMapPicture core_map_picture(const anim::CoreSnapshot& snapshot, const std::string& title);
 
-} // namespace emu::front
+} // namespace front

@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <string>
 
-namespace emu::front {
+namespace front {
 
 namespace {
 
@@ -213,4 +213,4 @@ Image draw_core_map(const CoreMapPicture& picture, int width, int height) {
     return image;
 }
 
-} // namespace emu::front
+} // namespace front

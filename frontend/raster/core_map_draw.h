@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace emu::front {
+namespace front {
 
 // One band: an area of storage or a block of the array area.
 struct CoreMapBand {
@@ -36,4 +36,4 @@ struct CoreMapPicture {
 // too thin for a label are drawn but labelled only in a count at the foot.
 Image draw_core_map(const CoreMapPicture& picture, int width = 1000, int height = 1200);
 
-} // namespace emu::front
+} // namespace front

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-namespace emu::front {
+namespace front {
 
 namespace {
 
@@ -124,4 +124,4 @@ void draw_function_keyboard(Image& image, const FunctionKeyboardLayout& layout,
     }
 }
 
-} // namespace emu::front
+} // namespace front

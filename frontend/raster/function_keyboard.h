@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <string>
 
-namespace emu::front {
+namespace front {
 
 inline constexpr int function_key_count = 32;
 inline constexpr int function_key_rows = 4;
@@ -40,4 +40,4 @@ int function_key_at(const FunctionKeyboardLayout& layout, int x, int y);
 void draw_function_keyboard(Image& image, const FunctionKeyboardLayout& layout,
                             const FunctionKeyboardView& view);
 
-} // namespace emu::front
+} // namespace front

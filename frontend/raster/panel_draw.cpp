@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-namespace emu::front {
+namespace front {
 
 namespace {
 
@@ -188,4 +188,4 @@ void draw_text(Image& image, float x, float y, float height, std::string_view te
     }
 }
 
-} // namespace emu::front
+} // namespace front

@@ -8,7 +8,7 @@
 
 #include <string_view>
 
-namespace emu::front {
+namespace front {
 
 struct PixelRect {
     int x = 0;
@@ -31,4 +31,4 @@ float text_width(std::size_t n, float height);
 // The part of image inside rect (clipped to the image).
 Image crop(const Image& image, PixelRect rect);
 
-} // namespace emu::front
+} // namespace front

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace emu::front {
+namespace front {
 
 namespace {
 
@@ -412,4 +412,4 @@ Image frame_face(const Image& face, int bezel) {
     return out;
 }
 
-} // namespace emu::front
+} // namespace front

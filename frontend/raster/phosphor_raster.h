@@ -14,7 +14,7 @@
 #include <span>
 #include <vector>
 
-namespace emu::front {
+namespace front {
 
 // An 8-bit image: rows top to bottom, channels interleaved (3 = RGB, 4 = RGBA), sRGB encoded.
 struct Image {
@@ -130,4 +130,4 @@ double persistence_factor(emu::Ticks elapsed_ns, const PhosphorLook& look = {});
 // The face framed by a dark bezel of bezel px on each side (a square of face.width + 2 bezel).
 Image frame_face(const Image& face, int bezel);
 
-} // namespace emu::front
+} // namespace front

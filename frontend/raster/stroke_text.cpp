@@ -3,7 +3,7 @@
 
 #include <sstream>
 
-namespace emu::front {
+namespace front {
 
 void write_strokes(std::ostream& out, std::span<const dev::Stroke> strokes) {
     out << "# 2250 strokes: x0 y0 x1 y1 intensity detectable buffer_address at_ns\n";
@@ -72,4 +72,4 @@ StrokeListRead parse_strokes(const std::string& text) {
     return read_strokes(in);
 }
 
-} // namespace emu::front
+} // namespace front

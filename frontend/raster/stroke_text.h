@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace emu::front {
+namespace front {
 
 struct StrokeListRead {
     std::vector<dev::Stroke> strokes;
@@ -25,4 +25,4 @@ std::string format_strokes(std::span<const dev::Stroke> strokes);
 StrokeListRead read_strokes(std::istream& in);
 StrokeListRead parse_strokes(const std::string& text);
 
-} // namespace emu::front
+} // namespace front

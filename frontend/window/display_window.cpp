@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cstdlib>
 
-namespace emu::front {
+namespace front {
 
 namespace {
 
@@ -352,4 +352,4 @@ void DisplayWindow::on_char(unsigned codepoint) {
     }
 }
 
-} // namespace emu::front
+} // namespace front

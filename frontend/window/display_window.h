@@ -17,7 +17,7 @@
 
 struct GLFWwindow;
 
-namespace emu::front {
+namespace front {
 
 struct WindowOptions {
     int width = 1152; // window size in screen coordinates
@@ -120,4 +120,4 @@ private:
     WindowInput m_pending;
 };
 
-} // namespace emu::front
+} // namespace front

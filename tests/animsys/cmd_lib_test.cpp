@@ -39,7 +39,7 @@ LibRun lib(std::vector<std::string> args) {
     testing::internal::CaptureStdout();
     testing::internal::CaptureStderr();
     LibRun run;
-    run.code = emu::cli::lib_command(args);
+    run.code = front::cli::lib_command(args);
     run.out = testing::internal::GetCapturedStdout();
     run.err = testing::internal::GetCapturedStderr();
     return run;
@@ -47,7 +47,7 @@ LibRun lib(std::vector<std::string> args) {
 
 int pack_init(const std::string& path, const std::string& volser) {
     testing::internal::CaptureStdout();
-    const int code = emu::cli::pack_command(std::vector<std::string>{"init", path, volser});
+    const int code = front::cli::pack_command(std::vector<std::string>{"init", path, volser});
     testing::internal::GetCapturedStdout();
     return code;
 }
@@ -384,7 +384,7 @@ TEST(LibCommand, RF3FormatAllocatesEveryLibraryAndRefusesASecondTime) {
                          "are formatted\n");
     // The volume is still a good one for the strict checker.
     testing::internal::CaptureStdout();
-    const int checked = emu::cli::pack_command(std::vector<std::string>{"check", pack});
+    const int checked = front::cli::pack_command(std::vector<std::string>{"check", pack});
     const std::string report = testing::internal::GetCapturedStdout();
     EXPECT_EQ(checked, 0) << report;
 }
@@ -651,7 +651,7 @@ TEST_F(LibCommandTest, ABadItemIsRefusedWithTheViewsMessage) {
 TEST_F(LibCommandTest, RS7AnItemOnTapeIsListedAndItsDumpNamesTheTape) {
     const std::string reel = (dir / "anim03.aws").string();
     testing::internal::CaptureStdout();
-    ASSERT_EQ(emu::cli::tape_command(std::vector<std::string>{"init", reel, "ANIM03"}), 0);
+    ASSERT_EQ(front::cli::tape_command(std::vector<std::string>{"init", reel, "ANIM03"}), 0);
     testing::internal::GetCapturedStdout();
     {
         Session s(pack);

@@ -37,7 +37,7 @@ anim::CoreSnapshot snapshot_of(int frames, int upics_a_frame) {
 }
 
 TEST(CoreMapView, RO3ManyArraysAreGroupedByFrame) {
-    const emu::front::CoreMapPicture p = emu::front::core_map_picture(snapshot_of(4, 16), "MAP");
+    const front::CoreMapPicture p = front::core_map_picture(snapshot_of(4, 16), "MAP");
     ASSERT_EQ(p.zoom.size(), 5U); // four frames and the free block
     EXPECT_EQ(p.zoom[0].label, "UPIC GRID(1), 16 ARRAYS");
     EXPECT_EQ(p.zoom[0].length, 16U * 96U);
@@ -47,7 +47,7 @@ TEST(CoreMapView, RO3ManyArraysAreGroupedByFrame) {
 }
 
 TEST(CoreMapView, RO3AFewArraysKeepABandEach) {
-    const emu::front::CoreMapPicture p = emu::front::core_map_picture(snapshot_of(2, 4), "MAP");
+    const front::CoreMapPicture p = front::core_map_picture(snapshot_of(2, 4), "MAP");
     ASSERT_EQ(p.zoom.size(), 9U);
     EXPECT_EQ(p.zoom[0].label, "UPIC GRID.L0(1)");
 }

@@ -20,7 +20,7 @@ PackRun pack(std::vector<std::string> args) {
     testing::internal::CaptureStdout();
     testing::internal::CaptureStderr();
     PackRun run;
-    run.code = emu::cli::pack_command(args);
+    run.code = front::cli::pack_command(args);
     run.out = testing::internal::GetCapturedStdout();
     run.err = testing::internal::GetCapturedStderr();
     return run;

@@ -38,7 +38,7 @@ dev::FilmFrame frame_of_2000_vectors() {
 void BM_RenderFrame2000Vectors(benchmark::State& state) {
     const auto frame = frame_of_2000_vectors();
     for (auto _ : state) {
-        benchmark::DoNotOptimize(emu::front::render_frame(frame, 1, emu::front::FilmLook::print));
+        benchmark::DoNotOptimize(front::render_frame(frame, 1, front::FilmLook::print));
     }
     state.SetItemsProcessed(state.iterations());
 }
@@ -48,7 +48,7 @@ void BM_WritePngFrame2000Vectors(benchmark::State& state) {
     const auto frame = frame_of_2000_vectors();
     const auto dir =
         std::filesystem::temp_directory_path() / ("m44_plot_bench_" + std::to_string(::getpid()));
-    emu::front::FilmWriter writer({.folder = dir});
+    front::FilmWriter writer({.folder = dir});
     for (auto _ : state) {
         writer.write(frame);
     }

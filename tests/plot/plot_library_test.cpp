@@ -2,9 +2,9 @@
 // tape off line, the golden frames of the known plot, the emulated time of a known plot, and
 // `m44 plot`.
 #include "devices/plotter_835/plot_controller.h"
+#include "emulator/plotting/symbol_font.h"
 #include "frontend/cmd_plot.h"
 #include "frontend/film/film_writer.h"
-#include "emulator/plotting/symbol_font.h"
 #include "tests/plot/plot_rig.h"
 
 #include <cstdlib>
@@ -76,16 +76,16 @@ TEST(CalCompLibrary, GoldenFramesWithinTolerance) {
     const auto frames = on_line_film();
     const bool update = std::getenv("M44_UPDATE_GOLDEN") != nullptr;
     for (const auto& frame : frames) {
-        const auto image = emu::front::render_frame(frame, 1, emu::front::FilmLook::print);
+        const auto image = front::render_frame(frame, 1, front::FilmLook::print);
         const auto golden =
             plot_test::data_dir() / ("known_frame_" + std::to_string(frame.number) + ".png");
         if (update) {
-            ASSERT_TRUE(emu::front::write_image(golden.string(), image).ok());
+            ASSERT_TRUE(front::write_image(golden.string(), image).ok());
             continue;
         }
-        const auto read = emu::front::read_image(golden.string());
+        const auto read = front::read_image(golden.string());
         ASSERT_TRUE(read.ok()) << read.error;
-        EXPECT_TRUE(emu::front::images_match(image, read.image, 8, 0.002))
+        EXPECT_TRUE(front::images_match(image, read.image, 8, 0.002))
             << "frame " << frame.number << " differs from " << golden;
     }
 }
@@ -180,11 +180,11 @@ TEST(SymbolFont, EveryCharacterAndSymbolIsOnItsGrid) {
 TEST(FilmWriter, FramesContactSheetAndMp4Note) {
     const auto dir = plot_test::scratch_dir("writer");
     std::ostringstream progress;
-    emu::front::FilmWriter writer({.folder = dir / "film",
-                                   .contact_sheet = true,
-                                   .mp4 = true,
-                                   .progress = &progress,
-                                   .expected_frames = 3});
+    front::FilmWriter writer({.folder = dir / "film",
+                              .contact_sheet = true,
+                              .mp4 = true,
+                              .progress = &progress,
+                              .expected_frames = 3});
     writer.write_all(on_line_film());
     const auto summary = writer.finish();
     EXPECT_EQ(summary.frames, 3u);
@@ -193,11 +193,11 @@ TEST(FilmWriter, FramesContactSheetAndMp4Note) {
     ASSERT_TRUE(summary.contact_sheet);
     EXPECT_TRUE(std::filesystem::exists(*summary.contact_sheet));
     EXPECT_NE(progress.str().find("film: 3 of 3 frames"), std::string::npos) << progress.str();
-    if (!emu::front::find_on_path("ffmpeg")) {
+    if (!front::find_on_path("ffmpeg")) {
         ASSERT_EQ(summary.notes.size(), 1u);
         EXPECT_NE(summary.notes[0].find("ffmpeg is not on PATH"), std::string::npos);
     }
-    const auto frame1 = emu::front::read_image((dir / "film" / "frame_00001.png").string());
+    const auto frame1 = front::read_image((dir / "film" / "frame_00001.png").string());
     ASSERT_TRUE(frame1.ok());
     EXPECT_EQ(frame1.image.width, 1024); // the 16 mm aperture on the 1,024 raster
     EXPECT_EQ(frame1.image.height, 748);
@@ -205,14 +205,14 @@ TEST(FilmWriter, FramesContactSheetAndMp4Note) {
 
 TEST(FilmWriter, FineRenderingAndTiff) {
     const auto frames = on_line_film({.raster = 4096, .lens = dev::Lens::tv});
-    const auto image = emu::front::render_frame(frames.at(0), 1, emu::front::FilmLook::negative);
+    const auto image = front::render_frame(frames.at(0), 1, front::FilmLook::negative);
     EXPECT_EQ(image.width, 4096);
     EXPECT_EQ(image.height, 3072);
     const auto coarse = on_line_film({.raster = 1024, .lens = dev::Lens::tv});
-    const auto fine = emu::front::render_frame(coarse.at(0), 2, emu::front::FilmLook::print);
+    const auto fine = front::render_frame(coarse.at(0), 2, front::FilmLook::print);
     EXPECT_EQ(fine.width, 2048);
     const auto dir = plot_test::scratch_dir("tiff");
-    emu::front::FilmWriter writer({.folder = dir, .format = emu::front::ImageFormat::tiff});
+    front::FilmWriter writer({.folder = dir, .format = front::ImageFormat::tiff});
     EXPECT_EQ(writer.write(coarse.at(0)).filename(), "frame_00001.tif");
 }
 
@@ -221,11 +221,11 @@ TEST(PlotCommand, TurnsAPlotTapeIntoFilm) {
     const auto tape = plot_tape(dir);
     const std::vector<std::string> args{tape.string(), (dir / "out").string(), "--lens",
                                         "35mm",        "--contact-sheet",      "--mp4"};
-    EXPECT_EQ(emu::cli::plot_command(args), 0);
+    EXPECT_EQ(front::cli::plot_command(args), 0);
     EXPECT_TRUE(std::filesystem::exists(dir / "out" / "frame_00003.png"));
     EXPECT_TRUE(std::filesystem::exists(dir / "out" / "contact_sheet.png"));
     const std::vector<std::string> bad{tape.string(), (dir / "x").string(), "--lens", "70mm"};
-    EXPECT_EQ(emu::cli::plot_command(bad), emu::cli::exit_usage);
+    EXPECT_EQ(front::cli::plot_command(bad), front::cli::exit_usage);
 }
 
 TEST(PlotCommand, BadTapeKeepsTheFramesBeforeIt) {
@@ -240,7 +240,7 @@ TEST(PlotCommand, BadTapeKeepsTheFramesBeforeIt) {
         .write(reinterpret_cast<const char*>(bytes.data()),
                static_cast<std::streamsize>(bytes.size()));
     const std::vector<std::string> args{tape.string(), (dir / "out").string()};
-    EXPECT_EQ(emu::cli::plot_command(args), emu::cli::exit_failure);
+    EXPECT_EQ(front::cli::plot_command(args), front::cli::exit_failure);
     EXPECT_TRUE(std::filesystem::exists(dir / "out" / "frame_00001.png"));
     EXPECT_TRUE(std::filesystem::exists(dir / "out" / "frame_00002.png")); // the partial frame
 }

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-namespace emu::front {
+namespace front {
 namespace {
 
 CoreMapPicture two_area_map() {
@@ -64,4 +64,4 @@ TEST(CoreMapDraw, ManyThinBlocksAreCountedNotOverprinted) {
 }
 
 } // namespace
-} // namespace emu::front
+} // namespace front

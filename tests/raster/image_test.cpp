@@ -7,7 +7,7 @@
 
 namespace {
 
-using namespace emu::front;
+using namespace front;
 
 std::string temp_path(const std::string& name) {
     return (std::filesystem::path(::testing::TempDir()) / ("m44_image_test_" + name)).string();

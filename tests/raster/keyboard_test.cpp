@@ -6,7 +6,7 @@
 
 namespace {
 
-using namespace emu::front;
+using namespace front;
 
 TEST(FunctionKeyboard, ThirtyTwoKeysInFourRowsOfEight) {
     const auto layout = function_keyboard_layout({10, 20, 400, 600});

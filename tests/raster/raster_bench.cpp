@@ -53,7 +53,7 @@ std::vector<dev::Stroke> scattered() {
 void BM_render_drawing_2000(benchmark::State& state) {
     const auto strokes = drawing();
     for (auto _ : state) {
-        benchmark::DoNotOptimize(emu::front::render(strokes, 1024));
+        benchmark::DoNotOptimize(front::render(strokes, 1024));
     }
 }
 BENCHMARK(BM_render_drawing_2000)->Unit(benchmark::kMillisecond);
@@ -61,13 +61,13 @@ BENCHMARK(BM_render_drawing_2000)->Unit(benchmark::kMillisecond);
 void BM_render_scattered_2000(benchmark::State& state) {
     const auto strokes = scattered();
     for (auto _ : state) {
-        benchmark::DoNotOptimize(emu::front::render(strokes, 1024));
+        benchmark::DoNotOptimize(front::render(strokes, 1024));
     }
 }
 BENCHMARK(BM_render_scattered_2000)->Unit(benchmark::kMillisecond);
 
 void BM_screen_expose_drawing_2000(benchmark::State& state) {
-    emu::front::PhosphorScreen screen(1024);
+    front::PhosphorScreen screen(1024);
     dev::Regeneration regen;
     regen.strokes = drawing();
     for (auto _ : state) {
@@ -81,7 +81,7 @@ BENCHMARK(BM_screen_expose_drawing_2000)->Unit(benchmark::kMillisecond);
 void BM_render_empty_face(benchmark::State& state) {
     const std::vector<dev::Stroke> none;
     for (auto _ : state) {
-        benchmark::DoNotOptimize(emu::front::render(none, 1024));
+        benchmark::DoNotOptimize(front::render(none, 1024));
     }
 }
 BENCHMARK(BM_render_empty_face)->Unit(benchmark::kMillisecond);

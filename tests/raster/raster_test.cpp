@@ -8,9 +8,9 @@
 
 namespace {
 
-using emu::front::Image;
-using emu::front::PhosphorScreen;
-using emu::front::render;
+using front::Image;
+using front::PhosphorScreen;
+using front::render;
 
 dev::Stroke line(int x0, int y0, int x1, int y1, int intensity = 255) {
     dev::Stroke s;
@@ -175,11 +175,11 @@ TEST(PhosphorScreen, WithoutStartTimesTheReportsRefreshPeriodIsUsed) {
 }
 
 TEST(PhosphorRaster, RgbaAndTheBezel) {
-    const auto energy = emu::front::expose_strokes(picture(), 128);
-    const Image rgba = emu::front::tone_map(energy, 128, {}, 4);
+    const auto energy = front::expose_strokes(picture(), 128);
+    const Image rgba = front::tone_map(energy, 128, {}, 4);
     EXPECT_EQ(rgba.channels, 4);
     EXPECT_EQ(rgba.at(5, 5)[3], 255);
-    const Image framed = emu::front::frame_face(render(picture(), 128), 16);
+    const Image framed = front::frame_face(render(picture(), 128), 16);
     EXPECT_EQ(framed.width, 160);
     EXPECT_EQ(framed.at(0, 0)[0], 70);
     EXPECT_EQ(framed.at(16, 16)[1], render(picture(), 128).at(0, 0)[1]);
@@ -190,18 +190,18 @@ TEST(StrokeText, RoundTrips) {
     strokes[1].detectable = true;
     strokes[1].buffer_address = 0x1F2;
     strokes[1].at_ns = 123456;
-    const std::string text = emu::front::format_strokes(strokes);
-    const auto read = emu::front::parse_strokes(text);
+    const std::string text = front::format_strokes(strokes);
+    const auto read = front::parse_strokes(text);
     ASSERT_TRUE(read.ok()) << read.error;
     EXPECT_EQ(read.strokes, strokes);
 }
 
 TEST(StrokeText, ReportsTheBadLine) {
-    const auto read = emu::front::parse_strokes("# c\n1 2 3 4 255 0 0 0\n\n1 2 3 2000 255 0 0 0\n");
+    const auto read = front::parse_strokes("# c\n1 2 3 4 255 0 0 0\n\n1 2 3 2000 255 0 0 0\n");
     EXPECT_FALSE(read.ok());
     EXPECT_EQ(read.error, "line 4: coordinate off the face");
-    EXPECT_FALSE(emu::front::parse_strokes("1 2 3 4 255 0 0\n").ok());
-    EXPECT_FALSE(emu::front::parse_strokes("1 2 3 4 255 0 0 0 9\n").ok());
+    EXPECT_FALSE(front::parse_strokes("1 2 3 4 255 0 0\n").ok());
+    EXPECT_FALSE(front::parse_strokes("1 2 3 4 255 0 0 0 9\n").ok());
 }
 
 } // namespace

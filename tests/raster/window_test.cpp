@@ -10,7 +10,7 @@
 
 namespace {
 
-using namespace emu::front;
+using namespace front;
 
 constexpr int threshold = 2;
 constexpr double max_fraction = 0.001;

@@ -1,4 +1,4 @@
-// `m44 tape init/ls/put/get`, called as the command line calls it (emu::cli::tape_command with
+// `m44 tape init/ls/put/get`, called as the command line calls it (front::cli::tape_command with
 // its arguments): the labelled layout it writes, the listing, extraction of F, FB, V and U data
 // sets, and bad arguments and bad input refused with the tape left as it was.
 #include "devices/tape_2400/tape_labels.h"
@@ -29,7 +29,7 @@ CommandRun tape(std::vector<std::string> args) {
     std::ostringstream err;
     auto* old_out = std::cout.rdbuf(out.rdbuf());
     auto* old_err = std::cerr.rdbuf(err.rdbuf());
-    const int code = emu::cli::tape_command(args);
+    const int code = front::cli::tape_command(args);
     std::cout.rdbuf(old_out);
     std::cerr.rdbuf(old_err);
     return CommandRun{.code = code, .out = out.str(), .err = err.str()};

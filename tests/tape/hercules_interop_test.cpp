@@ -56,7 +56,7 @@ std::string quoted(const std::filesystem::path& path) {
 int m44_tape(std::vector<std::string> args) {
     std::ostringstream sink;
     auto* old = std::cout.rdbuf(sink.rdbuf());
-    const int code = emu::cli::tape_command(args);
+    const int code = front::cli::tape_command(args);
     std::cout.rdbuf(old);
     return code;
 }
