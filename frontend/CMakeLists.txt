@@ -1,5 +1,5 @@
-add_library(m44_cli STATIC options.cpp cmd_list.cpp cmd_config.cpp cmd_deck.cpp cmd_tape.cpp
-            cmd_pack.cpp)
+add_library(m44_cli STATIC options.cpp dispatch.cpp cmd_list.cpp cmd_config.cpp cmd_deck.cpp
+            cmd_tape.cpp cmd_pack.cpp)
 target_link_libraries(m44_cli PUBLIC m44_jobs m44_tapes m44_tape_2400 m44_dasd)
 
 # `m44 display` draws the face, so it is the one part of the command line that links the image

@@ -6,20 +6,17 @@
 
 namespace front::cli {
 
-int config_command(Args args) {
+namespace {
+
+int config_chart(Args args) {
     const Options options(args, {"--storage"}, {});
-    if (!options.usable("config")) {
-        return exit_usage;
-    }
-    const auto config = installation_config(options, "config");
-    if (!config) {
-        return exit_usage;
-    }
+    options.words(0, "");
+    const emu::InstallationConfig config = installation_config(options);
     std::ostringstream paper;
     std::ostringstream typewriter;
-    emu::Installation installation(*config, emu::HostBindings{.printer_paper = &paper,
-                                                              .console_paper = &typewriter,
-                                                              .console_keyboard = nullptr});
+    emu::Installation installation(config, emu::HostBindings{.printer_paper = &paper,
+                                                             .console_paper = &typewriter,
+                                                             .console_keyboard = nullptr});
     std::cout << installation.describe();
     const auto problems = installation.validate();
     if (problems.empty()) {
@@ -30,6 +27,25 @@ int config_command(Args args) {
         std::cout << "validate: " << problem << "\n";
     }
     return exit_failure;
+}
+
+constexpr Command command_line{
+    .name = "config",
+    .synopsis = "config [--storage SIZE]",
+    .summary = "print the installation's configuration chart and core map, and validate it",
+    .run = config_chart,
+    .notes = "SIZE is 32K, 64K, 128K or 256K (default 256K). It exits 1 when validate() finds\n"
+             "a problem in the wiring.",
+};
+
+} // namespace
+
+const Command& config_command_line() {
+    return command_line;
+}
+
+int config_command(Args args) {
+    return dispatch(command_line, args);
 }
 
 } // namespace front::cli

@@ -85,28 +85,16 @@ void print_report(const dev::Regeneration& r, std::uint64_t number, bool strokes
     }
 }
 
-} // namespace
-
-int display_command(Args args) {
+int display(Args args) {
     const Options options(args, {"--png", "--regenerations", "--buffer", "--frames", "--overlay"},
                           {"--window", "--strokes"});
-    if (!options.error().empty() || options.words().size() != 1) {
-        std::cerr << "m44 display: "
-                  << (options.error().empty()
-                          ? "usage: m44 display BUFFERFILE "
-                            "[--regenerations N] [--buffer 4K|8K] "
-                            "[--strokes] [--png OUT] [--window [--overlay FILE] [--frames N]]"
-                          : options.error())
-                  << "\n";
-        return exit_usage;
-    }
+    options.words(1, "BUFFERFILE");
     std::optional<std::uint64_t> frames;
     if (const auto n = options.value("--frames")) {
         std::uint64_t value = 0;
         const auto [end, ec] = std::from_chars(n->data(), n->data() + n->size(), value);
         if (ec != std::errc{} || end != n->data() + n->size() || value == 0) {
-            std::cerr << "m44 display: --frames " << *n << ": give a number of frames\n";
-            return exit_usage;
+            throw UsageError("--frames " + *n + ": give a number of frames");
         }
         frames = value;
     }
@@ -114,8 +102,7 @@ int display_command(Args args) {
     if (const auto n = options.value("--regenerations")) {
         const auto [end, ec] = std::from_chars(n->data(), n->data() + n->size(), wanted);
         if (ec != std::errc{} || end != n->data() + n->size() || wanted == 0 || wanted > 1'000) {
-            std::cerr << "m44 display: --regenerations " << *n << ": give 1 to 1000\n";
-            return exit_usage;
+            throw UsageError("--regenerations " + *n + ": give 1 to 1000");
         }
     }
     dev::Display2250Config config;
@@ -123,8 +110,7 @@ int display_command(Args args) {
         if (*size == "4K" || *size == "4096") {
             config.buffer_bytes = 4'096;
         } else if (*size != "8K" && *size != "8192") {
-            std::cerr << "m44 display: --buffer " << *size << ": give 4K or 8K\n";
-            return exit_usage;
+            throw UsageError("--buffer " + *size + ": give 4K or 8K");
         }
     }
     const std::string& path = options.words().front();
@@ -223,6 +209,29 @@ int display_command(Args args) {
         }
     }
     return exit_ok;
+}
+
+constexpr Command command_line{
+    .name = "display",
+    .synopsis = "display BUFFERFILE [--regenerations N] [--buffer 4K|8K] [--strokes] [--png OUT]\n"
+                "        [--window [--overlay FILE] [--frames N]]",
+    .summary = "load a raw 2250 buffer image through a channel program, regenerate it, and report\n"
+               "bytes, times, refresh rate and flicker",
+    .run = display,
+    .notes = "--regenerations N reports N regenerations (1 to 1000, default 2); --strokes lists\n"
+             "every stroke; --png writes the face as an image; --window shows it live (the\n"
+             "mouse is the light pen), with an overlay FILE on the function keyboard, for N\n"
+             "frames or until closed.",
+};
+
+} // namespace
+
+const Command& display_command_line() {
+    return command_line;
+}
+
+int display_command(Args args) {
+    return dispatch(command_line, args);
 }
 
 } // namespace front::cli

@@ -11,5 +11,6 @@ namespace front::cli {
 // m44 display BUFFERFILE [--regenerations N] [--buffer 4K|8K] [--strokes] [--png OUT]
 //                        [--window]
 int display_command(Args args);
+const Command& display_command_line();
 
 } // namespace front::cli

@@ -27,19 +27,6 @@ using anim::IndexRow;
 using anim::LibraryId;
 using lib::Columns;
 
-constexpr std::string_view usage =
-    "usage: m44 lib format PACK\n"
-    "       m44 lib ls PACK [LIBRARY]\n"
-    "       m44 lib dump PACK LIBRARY NAME[.B]\n"
-    "       m44 lib load PACK DECK [--replace] [--core-map PNG] [--listing FILE]\n"
-    "LIBRARY is UPIC, SPIC, SEQ, ANGT, CC, SCN, FLM or SEQFS; ls lists them all by default.\n"
-    "NAME.B names a UPIC A.B (.B a standalone UPIC) or a frame set and its base SPIC.\n";
-
-int usage_error(const std::string& problem) {
-    std::cerr << "m44 lib: " << problem << "\n" << usage;
-    return exit_usage;
-}
-
 // The words people type for the libraries, in `ls` order (fig 3.1's indexes IA-IH, IJ).
 struct LibraryWord {
     std::string_view word;
@@ -222,10 +209,9 @@ private:
 
 // --- format ----------------------------------------------------------------------------------
 
-int format(const std::vector<std::string>& words) {
-    if (words.size() != 1) {
-        return usage_error("format needs PACK");
-    }
+int format(Args args) {
+    const Options options(args, {}, {});
+    const std::vector<std::string>& words = options.words(1, "PACK");
     PackSession pack(words[0], true);
     const emu::Ticks start = pack.now();
     pack.libraries().format();
@@ -414,10 +400,11 @@ bool list_index(anim::Libraries& libraries, std::unique_ptr<lib::ScratchCore>& s
     return readable;
 }
 
-int list(const std::vector<std::string>& words) {
-    if (words.empty() || words.size() > 2) {
-        return usage_error("ls needs PACK and, if you like, one LIBRARY");
-    }
+int list(Args args) {
+    const Options options(args, {}, {});
+    // PACK, and one LIBRARY if you like.
+    const std::vector<std::string>& words =
+        options.words(options.words().size() < 2 ? 1 : 2, "PACK");
     std::vector<IndexId> indexes;
     if (words.size() == 2) {
         indexes.push_back(library_of(words[1]));
@@ -656,10 +643,9 @@ void print_row(anim::Libraries& libraries, IndexId index, const IndexRow& row, s
     out << "  BYTES 24-31 X'" << hex << "' " << meaning << "\n";
 }
 
-int dump(const std::vector<std::string>& words) {
-    if (words.size() != 3) {
-        return usage_error("dump needs PACK, LIBRARY and NAME");
-    }
+int dump(Args args) {
+    const Options options(args, {}, {});
+    const std::vector<std::string>& words = options.words(3, "PACK, LIBRARY and NAME");
     const IndexId index = library_of(words[1]);
     const Target target = parse_target(index, words[2]);
     PackSession pack(words[0], false);
@@ -726,47 +712,53 @@ int dump(const std::vector<std::string>& words) {
     return exit_ok;
 }
 
-// The verbs of `m44 lib`.
-struct Verb {
-    std::string_view name;
-    int (*run)(const std::vector<std::string>&);
+constexpr std::string_view library_note =
+    "LIBRARY is UPIC, SPIC, SEQ, ANGT, CC, SCN, FLM or SEQFS; ls lists them all by default.\n"
+    "NAME.B names a UPIC A.B (.B a standalone UPIC) or a frame set and its base SPIC.";
+
+constexpr Command verbs[] = {
+    {.name = "lib format",
+     .synopsis = "lib format PACK",
+     .summary = "allocate the animation libraries and their indexes on the pack's volume",
+     .run = format},
+    {.name = "lib ls",
+     .synopsis = "lib ls PACK [LIBRARY]",
+     .summary = "list the libraries' indexes as the 2250's library screens do, with the emulated\n"
+                "time the listing took",
+     .run = list,
+     .notes = library_note},
+    {.name = "lib dump",
+     .synopsis = "lib dump PACK LIBRARY NAME[.B]",
+     .summary = "dump one item: its index row, its bytes in hex and EBCDIC, and its fields\n"
+                "decoded row by row",
+     .run = dump,
+     .notes = library_note},
+    {.name = "lib load",
+     .synopsis = "lib load PACK DECK [--replace] [--core-map PNG] [--listing FILE]",
+     .summary =
+         "load a card deck of items (the batch input) through the 2540 into the libraries,\n"
+         "the listing on the 1403 (or in FILE); --replace files items over ones of the same\n"
+         "name; --core-map draws the core map after the load",
+     .run = lib_load},
 };
-constexpr std::array verbs{
-    Verb{"format", format},
-    Verb{"ls", list},
-    Verb{"dump", dump},
+
+constexpr Command command_line{
+    .name = "lib",
+    .summary = "the librarian's view of the animation libraries on a 2314 pack: allocate them,\n"
+               "list their indexes as the 2250 screens do, dump one item decoded, load a card\n"
+               "deck of items (the batch input) with its core map",
+    .verbs = verbs,
+    .notes = library_note,
 };
 
 } // namespace
 
+const Command& lib_command_line() {
+    return command_line;
+}
+
 int lib_command(Args args) {
-    if (args.empty()) {
-        return usage_error("give format, ls, dump or load");
-    }
-    const std::string verb = args[0];
-    if (verb == "load") { // it has options of its own (cmd_lib_load.cpp)
-        try {
-            return lib_load_command(args.subspan(1));
-        } catch (const std::exception& problem) {
-            std::cerr << "m44 lib load: " << problem.what() << "\n";
-            return exit_failure;
-        }
-    }
-    const Options options(args.subspan(1), {}, {});
-    if (!options.error().empty()) {
-        return usage_error(options.error());
-    }
-    for (const Verb& v : verbs) {
-        if (verb == v.name) {
-            try {
-                return v.run(options.words());
-            } catch (const std::exception& problem) {
-                std::cerr << "m44 lib " << verb << ": " << problem.what() << "\n";
-                return exit_failure;
-            }
-        }
-    }
-    return usage_error("unknown lib command '" + verb + "'");
+    return dispatch(command_line, args);
 }
 
 } // namespace front::cli

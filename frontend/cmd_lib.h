@@ -24,8 +24,10 @@ namespace front::cli {
 // m44 lib dump PACK LIBRARY NAME[.B]
 // m44 lib load PACK DECK [--replace] [--core-map PNG] [--listing FILE]
 int lib_command(Args args);
-// The load verb (cmd_lib_load.cpp): the batch load job of R-I6 on the pack.
-int lib_load_command(Args args);
+const Command& lib_command_line();
+// The load verb (cmd_lib_load.cpp): the batch load job of R-I6 on the pack, run by lib_command
+// (a wrong command line is a UsageError for its dispatch).
+int lib_load(Args args);
 
 // The item decoders of `m44 lib dump` (cmd_lib_dump.cpp, cmd_lib_tables.cpp; their shared
 // pieces in cmd_lib_decode.h), apart from the library access of cmd_lib.cpp.

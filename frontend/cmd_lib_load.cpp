@@ -19,17 +19,9 @@
 
 namespace front::cli {
 
-int lib_load_command(Args args) {
+int lib_load(Args args) {
     const Options options(args, {"--core-map", "--listing"}, {"--replace"});
-    if (!options.error().empty()) {
-        std::cerr << "m44 lib load: " << options.error() << "\n";
-        return exit_usage;
-    }
-    if (options.words().size() != 2) {
-        std::cerr << "m44 lib load: give PACK and DECK\n";
-        return exit_usage;
-    }
-    const std::string& pack_path = options.words()[0];
+    const std::string& pack_path = options.words(2, "PACK and DECK")[0];
     const std::string& deck_path = options.words()[1];
     // The deck is checked card by card before the machine is built.
     const std::vector<dev::CardImage> deck =

@@ -11,15 +11,12 @@
 
 namespace front::cli {
 
-int list_command(Args args) {
+namespace {
+
+int list_deck(Args args) {
     const Options options(args, {"--deck", "--listing", "--storage", "--console-script"}, {});
-    if (!options.usable("list")) {
-        return exit_usage;
-    }
-    const auto config = installation_config(options, "list");
-    if (!config) {
-        return exit_usage;
-    }
+    options.words(0, "");
+    const emu::InstallationConfig config = installation_config(options);
     // The deck is checked whole before anything runs or any file is touched.
     std::string deck_name = "DEMO";
     std::vector<dev::CardImage> deck;
@@ -40,7 +37,7 @@ int list_command(Args args) {
                                listing ? &listing->stream() : static_cast<std::ostream*>(&paper),
                            .console_paper = &std::cout,
                            .console_keyboard = nullptr};
-    emu::Installation installation(*config, host);
+    emu::Installation installation(config, host);
     // The operator's replies: a script file (checked line by line), or "-" for the terminal.
     if (const auto script = options.value("--console-script")) {
         if (*script == "-") {
@@ -63,6 +60,27 @@ int list_command(Args args) {
               << installation.overlays().report() << "\ncore map:\n"
               << installation.supervisor().core_map().text();
     return exit_ok;
+}
+
+constexpr Command command_line{
+    .name = "list",
+    .synopsis = "list [--deck FILE] [--listing FILE] [--storage SIZE] [--console-script FILE|-]",
+    .summary = "the first demonstration: list a card deck (the embedded demo deck by default) on\n"
+               "the 1403, with the emulated times",
+    .run = list_deck,
+    .notes = "--listing writes the 1403's paper to FILE (replaced only when the job ends well);\n"
+             "--console-script answers the operator's 1052 from FILE, or - for the terminal.\n"
+             "SIZE is 32K, 64K, 128K or 256K (default 256K).",
+};
+
+} // namespace
+
+const Command& list_command_line() {
+    return command_line;
+}
+
+int list_command(Args args) {
+    return dispatch(command_line, args);
 }
 
 } // namespace front::cli

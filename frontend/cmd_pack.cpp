@@ -31,20 +31,6 @@ emu::dasd::DasdDate host_today() {
 
 using emu::dasd::Bytes;
 
-constexpr std::string_view usage =
-    "usage: m44 pack init PACK VOLSER [--owner NAME] [--vtoc-tracks N] [--alternates]\n"
-    "       m44 pack ls PACK\n"
-    "       m44 pack put PACK DSNAME HOSTFILE [--recfm F|FB|V|VB|U] [--lrecl N] [--blksize N]\n"
-    "                    [--member NAME] [--binary] [--space TRK|CYL] [--primary N]\n"
-    "                    [--secondary N] [--directory N]\n"
-    "       m44 pack get PACK DSNAME[(MEMBER)] HOSTFILE [--binary]\n"
-    "       m44 pack check PACK\n";
-
-int usage_error(const std::string& problem) {
-    std::cerr << "m44 pack: " << problem << "\n" << usage;
-    return exit_usage;
-}
-
 std::uint32_t number_option(const Options& options, std::string_view name, std::uint32_t fallback,
                             std::uint32_t max = 0xFFFF) {
     const auto text = options.value(name);
@@ -53,16 +39,15 @@ std::uint32_t number_option(const Options& options, std::string_view name, std::
     }
     const auto value = parse_number(*text);
     if (!value || *value > max) {
-        throw emu::ConfigError(std::string(name) + " " + *text + ": give a number 0-" +
-                               std::to_string(max));
+        throw UsageError(std::string(name) + " " + *text + ": give a number 0-" +
+                         std::to_string(max));
     }
     return *value;
 }
 
-int init(const std::vector<std::string>& words, const Options& options) {
-    if (words.size() != 2) {
-        return usage_error("init needs PACK and VOLSER");
-    }
+int init(Args args) {
+    const Options options(args, {"--owner", "--vtoc-tracks"}, {"--alternates"});
+    const std::vector<std::string>& words = options.words(2, "PACK and VOLSER");
     const std::filesystem::path pack = words[0];
     if (std::filesystem::exists(pack)) {
         throw emu::ConfigError("pack '" + pack.string() + "' already exists; init makes a new one");
@@ -97,10 +82,9 @@ std::string date_text(const emu::dasd::DasdDate& date) {
     return out.str();
 }
 
-int list(const std::vector<std::string>& words) {
-    if (words.size() != 1) {
-        return usage_error("ls needs PACK");
-    }
+int list(Args args) {
+    const Options options(args, {}, {});
+    const std::vector<std::string>& words = options.words(1, "PACK");
     dev::CkdImage image = dev::CkdImage::open(words[0], dev::CkdImage::Access::read_only);
     emu::dasd::ImageVolumeStore store(image);
     emu::dasd::Volume volume(store);
@@ -161,7 +145,7 @@ std::vector<Bytes> make_blocks(const std::string& host, const std::string& what,
     if (binary) {
         const std::size_t size = format == emu::dasd::recfm_u ? a.blksize : a.lrecl;
         if (format == emu::dasd::recfm_v) {
-            throw emu::ConfigError("--binary is for RECFM F, FB or U");
+            throw UsageError("--binary is for RECFM F, FB or U");
         }
         if (format == emu::dasd::recfm_f && host.size() % size != 0) {
             throw emu::InputError(what + ": " + std::to_string(host.size()) +
@@ -232,7 +216,7 @@ emu::dasd::DatasetAttributes attributes_from(const Options& options, bool binary
     const std::string recfm = options.value("--recfm").value_or(binary ? "U" : "FB");
     const auto parsed = emu::dasd::parse_recfm(recfm);
     if (!parsed) {
-        throw emu::ConfigError("--recfm " + recfm + ": give F, FB, V, VB or U");
+        throw UsageError("--recfm " + recfm + ": give F, FB, V, VB or U");
     }
     a.recfm = *parsed;
     const std::uint8_t format = a.recfm & emu::dasd::recfm_format_mask;
@@ -253,10 +237,12 @@ emu::dasd::DatasetAttributes attributes_from(const Options& options, bool binary
     return a;
 }
 
-int put(const std::vector<std::string>& words, const Options& options) {
-    if (words.size() != 3) {
-        return usage_error("put needs PACK, DSNAME and HOSTFILE");
-    }
+int put(Args args) {
+    const Options options(args,
+                          {"--recfm", "--lrecl", "--blksize", "--member", "--space", "--primary",
+                           "--secondary", "--directory"},
+                          {"--binary"});
+    const std::vector<std::string>& words = options.words(3, "PACK, DSNAME and HOSTFILE");
     if (auto problem = emu::dasd::dataset_name_problem(words[1])) {
         throw emu::InputError(*problem);
     }
@@ -271,7 +257,7 @@ int put(const std::vector<std::string>& words, const Options& options) {
     emu::dasd::SpaceRequest space;
     const std::string unit = options.value("--space").value_or("TRK");
     if (unit != "TRK" && unit != "CYL") {
-        throw emu::ConfigError("--space " + unit + ": give TRK or CYL");
+        throw UsageError("--space " + unit + ": give TRK or CYL");
     }
     space.unit = unit == "CYL" ? emu::dasd::SpaceUnit::cylinders : emu::dasd::SpaceUnit::tracks;
     const auto member = options.value("--member");
@@ -349,15 +335,14 @@ std::string text_of(const std::vector<Bytes>& blocks, const emu::dasd::Format1Ds
     return out;
 }
 
-int get(const std::vector<std::string>& words, const Options& options) {
-    if (words.size() != 3) {
-        return usage_error("get needs PACK, DSNAME[(MEMBER)] and HOSTFILE");
-    }
+int get(Args args) {
+    const Options options(args, {}, {"--binary"});
+    const std::vector<std::string>& words = options.words(3, "PACK, DSNAME[(MEMBER)] and HOSTFILE");
     std::string dsname = words[1];
     std::optional<std::string> member;
     if (const std::size_t open = dsname.find('('); open != std::string::npos) {
         if (dsname.back() != ')') {
-            return usage_error("'" + dsname + "': give DSNAME(MEMBER)");
+            throw UsageError("'" + dsname + "': give DSNAME(MEMBER)");
         }
         member = dsname.substr(open + 1, dsname.size() - open - 2);
         dsname.resize(open);
@@ -386,10 +371,9 @@ int get(const std::vector<std::string>& words, const Options& options) {
     return exit_ok;
 }
 
-int check(const std::vector<std::string>& words) {
-    if (words.size() != 1) {
-        return usage_error("check needs PACK");
-    }
+int check(Args args) {
+    const Options options(args, {}, {});
+    const std::vector<std::string>& words = options.words(1, "PACK");
     dev::CkdImage image = dev::CkdImage::open(words[0], dev::CkdImage::Access::read_only);
     const emu::dasd::CheckReport report = emu::dasd::check_pack(image);
     for (const emu::dasd::Finding& finding : report.findings) {
@@ -401,42 +385,50 @@ int check(const std::vector<std::string>& words) {
     return report.accepted() ? exit_ok : exit_failure;
 }
 
+constexpr Command verbs[] = {
+    {.name = "pack init",
+     .synopsis = "pack init PACK VOLSER [--owner NAME] [--vtoc-tracks N] [--alternates]",
+     .summary = "write a new OS/360 volume on a new 2314 pack image: IPL records, VOL1 and a\n"
+                "VTOC of N tracks (--alternates adds the alternate cylinders)",
+     .run = init},
+    {.name = "pack ls",
+     .synopsis = "pack ls PACK",
+     .summary = "list the VTOC: every dataset with its DCB, tracks and extents",
+     .run = list},
+    {.name = "pack put",
+     .synopsis = "pack put PACK DSNAME HOSTFILE [--recfm F|FB|V|VB|U] [--lrecl N] [--blksize N]\n"
+                 "         [--member NAME] [--binary] [--space TRK|CYL] [--primary N]\n"
+                 "         [--secondary N] [--directory N]",
+     .summary = "store HOSTFILE as a sequential dataset, or with --member as a member of a PDS;\n"
+                "lines become EBCDIC records (--binary: the bytes as they are)",
+     .run = put},
+    {.name = "pack get",
+     .synopsis = "pack get PACK DSNAME[(MEMBER)] HOSTFILE [--binary]",
+     .summary = "copy a dataset or a member into HOSTFILE as lines of text (--binary: the blocks\n"
+                "as they are)",
+     .run = get},
+    {.name = "pack check",
+     .synopsis = "pack check PACK",
+     .summary = "run the strict pack checker: the image, VOL1, the VTOC and every extent; exit 1\n"
+                "when it rejects the pack",
+     .run = check},
+};
+
+constexpr Command command_line{
+    .name = "pack",
+    .summary = "make, list, fill, read and check OS/360 volumes on 2314 pack images (Hercules\n"
+               "CKD), as the operator's utilities did",
+    .verbs = verbs,
+};
+
 } // namespace
 
+const Command& pack_command_line() {
+    return command_line;
+}
+
 int pack_command(Args args) {
-    if (args.empty()) {
-        return usage_error("give init, ls, put, get or check");
-    }
-    const std::string verb = args[0];
-    const Options options(args.subspan(1),
-                          {"--owner", "--vtoc-tracks", "--recfm", "--lrecl", "--blksize",
-                           "--member", "--space", "--primary", "--secondary", "--directory"},
-                          {"--binary", "--alternates"});
-    if (!options.error().empty()) {
-        return usage_error(options.error());
-    }
-    try {
-        const std::vector<std::string>& words = options.words();
-        if (verb == "init") {
-            return init(words, options);
-        }
-        if (verb == "ls") {
-            return list(words);
-        }
-        if (verb == "put") {
-            return put(words, options);
-        }
-        if (verb == "get") {
-            return get(words, options);
-        }
-        if (verb == "check") {
-            return check(words);
-        }
-        return usage_error("unknown pack command '" + verb + "'");
-    } catch (const std::exception& problem) {
-        std::cerr << "m44 pack " << verb << ": " << problem.what() << "\n";
-        return exit_failure;
-    }
+    return dispatch(command_line, args);
 }
 
 } // namespace front::cli

@@ -18,5 +18,6 @@ namespace front::cli {
 // m44 pack get PACK DSNAME[(MEMBER)] HOSTFILE [--binary]
 // m44 pack check PACK
 int pack_command(Args args);
+const Command& pack_command_line();
 
 } // namespace front::cli

@@ -14,10 +14,6 @@ namespace front::cli {
 
 namespace {
 
-constexpr std::string_view usage =
-    "usage: m44 plot TAPE OUTDIR [--tiff] [--fine N] [--lens 16mm|35mm|TV|full] "
-    "[--raster 1024|4096] [--negative] [--contact-sheet] [--mp4]";
-
 std::optional<int> parse_int(std::string_view text) {
     int value = 0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
@@ -33,33 +29,22 @@ std::string ms(emu::Ticks ns) {
     return out.str();
 }
 
-} // namespace
-
-int plot_command(Args args) {
+int plot(Args args) {
     const Options options(args, {"--fine", "--lens", "--raster"},
                           {"--tiff", "--negative", "--contact-sheet", "--mp4"});
-    if (!options.error().empty()) {
-        std::cerr << "m44 plot: " << options.error() << "\n" << usage << "\n";
-        return exit_usage;
-    }
-    if (options.words().size() != 2) {
-        std::cerr << usage << "\n";
-        return exit_usage;
-    }
+    options.words(2, "TAPE and OUTDIR");
     dev::Plotter835Config config;
     if (const auto lens = options.value("--lens")) {
         const auto chosen = dev::lens_from_name(*lens);
         if (!chosen) {
-            std::cerr << "m44 plot: --lens " << *lens << ": give 16mm, 35mm, TV or full\n";
-            return exit_usage;
+            throw UsageError("--lens " + *lens + ": give 16mm, 35mm, TV or full");
         }
         config.lens = *chosen;
     }
     if (const auto raster = options.value("--raster")) {
         const auto n = parse_int(*raster);
         if (!n || (*n != 1'024 && *n != 4'096)) {
-            std::cerr << "m44 plot: --raster " << *raster << ": give 1024 or 4096\n";
-            return exit_usage;
+            throw UsageError("--raster " + *raster + ": give 1024 or 4096");
         }
         config.raster = static_cast<std::uint16_t>(*n);
     }
@@ -73,8 +58,7 @@ int plot_command(Args args) {
     if (const auto fine = options.value("--fine")) {
         const auto n = parse_int(*fine);
         if (!n || *n < 1 || *n > 8) {
-            std::cerr << "m44 plot: --fine " << *fine << ": give 1 to 8 image pixels a point\n";
-            return exit_usage;
+            throw UsageError("--fine " + *fine + ": give 1 to 8 image pixels a point");
         }
         film.fine = *n;
     }
@@ -120,6 +104,28 @@ int plot_command(Args args) {
         return exit_failure;
     }
     return exit_ok;
+}
+
+constexpr Command command_line{
+    .name = "plot",
+    .synopsis =
+        "plot TAPE OUTDIR [--tiff] [--fine N] [--lens 16mm|35mm|TV|full] [--raster 1024|4096]\n"
+        "     [--negative] [--contact-sheet] [--mp4]",
+    .summary = "turn a CalComp 835 plot tape into film: frame images, a contact sheet, an MP4",
+    .run = plot,
+    .notes = "Frames are PNG (--tiff: TIFF), --fine N image pixels a plotter point (1 to 8), as a\n"
+             "print (--negative: the negative); --mp4 needs ffmpeg on the PATH. It exits 1 on a\n"
+             "bad record, keeping the frames exposed before it.",
+};
+
+} // namespace
+
+const Command& plot_command_line() {
+    return command_line;
+}
+
+int plot_command(Args args) {
+    return dispatch(command_line, args);
 }
 
 } // namespace front::cli

@@ -9,5 +9,6 @@ namespace front::cli {
 // m44 plot TAPE OUTDIR [--tiff] [--fine N] [--lens 16mm|35mm|TV|full] [--raster 1024|4096]
 //                      [--negative] [--contact-sheet] [--mp4]
 int plot_command(Args args);
+const Command& plot_command_line();
 
 } // namespace front::cli

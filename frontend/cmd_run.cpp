@@ -106,30 +106,21 @@ void write_core_map(const std::filesystem::path& path, const anim::CoreSnapshot&
     }
 }
 
-} // namespace
-
-int run_command(Args args) {
+int main_job(Args args) {
     const Options options(args, {"--deck", "--out", "--every", "--storage"},
                           {"--window", "--step", "--skeletons", "--stick", "--no-film"});
-    if (!options.usable("run")) {
-        return exit_usage;
-    }
-    const auto config = installation_config(options, "run");
-    if (!config) {
-        return exit_usage;
-    }
+    options.words(0, "");
+    const emu::InstallationConfig config = installation_config(options);
     anim::MotionJobOptions job;
     if (const auto every = options.value("--every")) {
         const auto n = parse_number(*every);
         if (!n || *n < 1 || *n > 24) {
-            std::cerr << "m44 run: --every " << *every << ": give 1 to 24 (every nth frame)\n";
-            return exit_usage;
+            throw UsageError("--every " + *every + ": give 1 to 24 (every nth frame)");
         }
         job.every_nth = static_cast<int>(*n);
     }
     if (options.flag("--step") && !options.flag("--window")) {
-        std::cerr << "m44 run: --step needs --window\n";
-        return exit_usage;
+        throw UsageError("--step needs --window");
     }
     job.skeletons = options.flag("--skeletons");
     job.stick_figures = options.flag("--stick");
@@ -163,7 +154,7 @@ int run_command(Args args) {
     std::ostringstream paper;
     emu::HostBindings host{
         .printer_paper = &paper, .console_paper = &std::cout, .console_keyboard = nullptr};
-    emu::Installation installation(*config, host);
+    emu::Installation installation(config, host);
     std::cout << installation.describe() << "\n1052 console:\n";
     installation.disk(0).mount(dev::CkdImage::open(pack_path));
     emu::DatasetServices services(installation);
@@ -224,6 +215,31 @@ int run_command(Args args) {
               << (out / "core_map_end.png").string() << "\nthe pack: " << pack_path.string()
               << " (m44 lib ls " << pack_path.string() << ")\n";
     return report.load.load ? exit_ok : exit_failure;
+}
+
+constexpr Command command_line{
+    .name = "run",
+    .synopsis = "run [--out DIR] [--deck FILE] [--every N] [--skeletons] [--stick] [--no-film]\n"
+                "    [--window [--step]] [--storage SIZE]",
+    .summary = "the main job: the MAN and WOMAN deck (embedded) loaded through the 2540 onto a\n"
+               "fresh pack, RUN mapped onto WOMAN, both shown frame by frame on the 2250 and\n"
+               "filmed on the 835, the per-frame report and the core map; images in DIR (m44-out)",
+    .run = main_job,
+    .notes = "--deck loads FILE instead of the shipped deck; --every N shows and films every Nth\n"
+             "frame (1 to 24); --skeletons shows the skeletons in the frames too; --stick shows\n"
+             "and films the frames as stick figures (the skeletons alone); --no-film leaves the\n"
+             "835 out; --window plays the frames live on the 2250 at 24 a second, --step waiting\n"
+             "for a key between them. SIZE is 32K, 64K, 128K or 256K (default 256K).",
+};
+
+} // namespace
+
+const Command& run_command_line() {
+    return command_line;
+}
+
+int run_command(Args args) {
+    return dispatch(command_line, args);
 }
 
 } // namespace front::cli

@@ -24,18 +24,6 @@ namespace {
 
 constexpr std::uint32_t max_blksize = 32'760; // the OS/360 limit for a block
 
-constexpr std::string_view usage =
-    "usage: m44 tape init TAPE VOLSER [--owner NAME]\n"
-    "       m44 tape ls TAPE\n"
-    "       m44 tape put TAPE DSNAME HOSTFILE [--recfm F|FB|V|VB|U] [--lrecl N] [--blksize N]\n"
-    "                    [--density 800|1600] [--created YYYY.DDD]\n"
-    "       m44 tape get TAPE FILENO HOSTFILE\n";
-
-int usage_error(const std::string& problem) {
-    std::cerr << "m44 tape: " << problem << "\n" << usage;
-    return exit_usage;
-}
-
 dev::TapeDate today() {
     const HostDate date = host_date();
     return dev::TapeDate{.year = date.year, .day = date.day};
@@ -75,12 +63,8 @@ std::string recfm_text(const dev::TapeFile& file) {
 }
 
 int init(Args args) {
-    const Options options(args.subspan(1), {"--owner"}, {});
-    if (!options.error().empty() || options.words().size() != 2) {
-        return usage_error(options.error().empty() ? "init needs TAPE and VOLSER"
-                                                   : options.error());
-    }
-    const std::string& path = options.words()[0];
+    const Options options(args, {"--owner"}, {});
+    const std::string& path = options.words(2, "TAPE and VOLSER")[0];
     const std::string& volser = options.words()[1];
     if (const std::string problem = dev::check_volser(volser); !problem.empty()) {
         std::cerr << "m44 tape init: " << problem << "\n";
@@ -110,12 +94,11 @@ int init(Args args) {
 }
 
 int list(Args args) {
-    if (args.size() != 2) {
-        return usage_error("ls needs TAPE");
-    }
-    dev::AwsTape tape = dev::AwsTape::open(args[1], dev::AwsTape::Access::read_only);
+    const Options options(args, {}, {});
+    const std::string& path = options.words(1, "TAPE")[0];
+    dev::AwsTape tape = dev::AwsTape::open(path, dev::AwsTape::Access::read_only);
     const dev::TapeDirectory directory = dev::read_directory(tape);
-    std::cout << args[1] << ": " << tape.block_count() << " blocks and tape marks, "
+    std::cout << path << ": " << tape.block_count() << " blocks and tape marks, "
               << tape.file_bytes() << " bytes of image\n";
     if (!directory.labelled()) {
         std::cout << "unlabelled tape\n";
@@ -221,12 +204,12 @@ block_records(const std::string& bytes, const Blocking& blocking, const std::str
     return blocks;
 }
 
-std::optional<Blocking> blocking_of(const Options& options) {
+// The blocking the options ask for; a UsageError when they do not make one.
+Blocking blocking_of(const Options& options) {
     Blocking blocking;
     const std::string recfm = options.value("--recfm").value_or("U");
     if (recfm != "F" && recfm != "FB" && recfm != "V" && recfm != "VB" && recfm != "U") {
-        std::cerr << "m44 tape put: --recfm " << recfm << ": give F, FB, V, VB or U\n";
-        return std::nullopt;
+        throw UsageError("--recfm " + recfm + ": give F, FB, V, VB or U");
     }
     blocking.recfm = recfm[0];
     blocking.blocked = recfm.size() == 2;
@@ -245,8 +228,7 @@ std::optional<Blocking> blocking_of(const Options& options) {
         blksize = value.value_or(0);
     }
     if (bad) {
-        std::cerr << "m44 tape put: --lrecl and --blksize are numbers from 1 to 32760\n";
-        return std::nullopt;
+        throw UsageError("--lrecl and --blksize are numbers from 1 to 32760");
     }
     std::string problem;
     switch (blocking.recfm) {
@@ -282,46 +264,35 @@ std::optional<Blocking> blocking_of(const Options& options) {
         break;
     }
     if (!problem.empty()) {
-        std::cerr << "m44 tape put: " << problem << "\n";
-        return std::nullopt;
+        throw UsageError(problem);
     }
     return blocking;
 }
 
 int put(Args args) {
-    const Options options(args.subspan(1),
-                          {"--recfm", "--lrecl", "--blksize", "--density", "--created"}, {});
-    if (!options.error().empty() || options.words().size() != 3) {
-        return usage_error(options.error().empty() ? "put needs TAPE, DSNAME and HOSTFILE"
-                                                   : options.error());
-    }
-    const std::string& path = options.words()[0];
+    const Options options(args, {"--recfm", "--lrecl", "--blksize", "--density", "--created"}, {});
+    const std::string& path = options.words(3, "TAPE, DSNAME and HOSTFILE")[0];
     const std::string& dsname = options.words()[1];
     const std::string& host = options.words()[2];
     if (const std::string problem = dev::check_dsname(dsname); !problem.empty()) {
         std::cerr << "m44 tape put: " << problem << "\n";
         return exit_failure;
     }
-    const auto blocking = blocking_of(options);
-    if (!blocking) {
-        return exit_usage;
-    }
+    const Blocking blocking = blocking_of(options);
     const std::string density = options.value("--density").value_or("1600");
     if (density != "800" && density != "1600") {
-        std::cerr << "m44 tape put: --density " << density << ": give 800 or 1600\n";
-        return exit_usage;
+        throw UsageError("--density " + density + ": give 800 or 1600");
     }
     dev::TapeDate created = today();
     if (const auto text = options.value("--created")) {
         const auto date = parse_date(*text);
         if (!date) {
-            std::cerr << "m44 tape put: --created " << *text << ": give YYYY.DDD\n";
-            return exit_usage;
+            throw UsageError("--created " + *text + ": give YYYY.DDD");
         }
         created = *date;
     }
     // Everything is read and checked before the tape is opened for writing.
-    const auto blocks = block_records(emu::read_host_file(host, "host file"), *blocking, host);
+    const auto blocks = block_records(emu::read_host_file(host, "host file"), blocking, host);
     dev::AwsTape tape = dev::AwsTape::open(path, dev::AwsTape::Access::read_write);
     const dev::TapeDirectory directory = dev::read_directory(tape);
     if (!directory.labelled()) {
@@ -335,12 +306,12 @@ int put(Args args) {
     hdr1.dataset_sequence = static_cast<std::uint16_t>(directory.files.size() + 1);
     hdr1.created = created;
     dev::DataSetLabel2 hdr2;
-    hdr2.recfm = blocking->recfm;
-    hdr2.blksize = blocking->blksize;
-    hdr2.lrecl = blocking->lrecl;
+    hdr2.recfm = blocking.recfm;
+    hdr2.blksize = blocking.blksize;
+    hdr2.lrecl = blocking.lrecl;
     hdr2.density = density == "1600" ? '3' : '2';
     hdr2.job_step = "M44TAPE /PUT";
-    hdr2.block_attribute = blocking->blocked ? 'B' : ' ';
+    hdr2.block_attribute = blocking.blocked ? 'B' : ' ';
     dev::append_labelled_file(tape, directory, hdr1, hdr2, blocks);
     std::uint64_t bytes = 0;
     for (const auto& block : blocks) {
@@ -352,20 +323,21 @@ int put(Args args) {
 }
 
 int get(Args args) {
-    if (args.size() != 4) {
-        return usage_error("get needs TAPE, FILENO and HOSTFILE");
-    }
-    const auto number = parse_number(args[2]);
-    dev::AwsTape tape = dev::AwsTape::open(args[1], dev::AwsTape::Access::read_only);
+    const Options options(args, {}, {});
+    const std::string& path = options.words(3, "TAPE, FILENO and HOSTFILE")[0];
+    const std::string& fileno = options.words()[1];
+    const std::string& host = options.words()[2];
+    const auto number = parse_number(fileno);
+    dev::AwsTape tape = dev::AwsTape::open(path, dev::AwsTape::Access::read_only);
     const dev::TapeDirectory directory = dev::read_directory(tape);
     if (!number || *number == 0 || *number > directory.files.size()) {
-        std::cerr << "m44 tape get: '" << args[1] << "' has " << directory.files.size()
-                  << " files; there is no file " << args[2] << "\n";
+        std::cerr << "m44 tape get: '" << path << "' has " << directory.files.size()
+                  << " files; there is no file " << fileno << "\n";
         return exit_failure;
     }
     const dev::TapeFile& file = directory.files[*number - 1];
     const bool variable = file.hdr2 && file.hdr2->recfm == 'V';
-    emu::ReplacingFile out(args[3], "host file");
+    emu::ReplacingFile out(host, "host file");
     tape.seek(file.first_block);
     std::vector<std::uint8_t> block;
     for (std::size_t i = 0; i < file.blocks; ++i) {
@@ -375,7 +347,7 @@ int get(Args args) {
             // Strip the block descriptor word; the records keep their RDWs.
             const std::size_t bdw = block.size() >= 4 ? (std::size_t{block[0]} << 8) | block[1] : 0;
             if (bdw != block.size()) {
-                throw emu::InputError("tape '" + args[1] + "', block " +
+                throw emu::InputError("tape '" + path + "', block " +
                                       std::to_string(file.first_block + i + 1) + ": BDW " +
                                       std::to_string(bdw) + " but the block holds " +
                                       std::to_string(block.size()) + " bytes");
@@ -386,35 +358,50 @@ int get(Args args) {
                            static_cast<std::streamsize>(block.size() - from));
     }
     out.commit();
-    std::cout << args[3] << ": file " << *number << " of '" << args[1] << "', " << file.blocks
+    std::cout << host << ": file " << *number << " of '" << path << "', " << file.blocks
               << " blocks\n";
     return exit_ok;
 }
 
+constexpr Command verbs[] = {
+    {.name = "tape init",
+     .synopsis = "tape init TAPE VOLSER [--owner NAME]",
+     .summary = "write a new labelled volume: VOL1, IEHINITT's dummy HDR1 and a tape mark (TAPE\n"
+                "must not exist)",
+     .run = init},
+    {.name = "tape ls",
+     .synopsis = "tape ls TAPE",
+     .summary = "list the tape's files: their labels, blocks and bytes (the blocks alone for an\n"
+                "unlabelled tape)",
+     .run = list},
+    {.name = "tape put",
+     .synopsis = "tape put TAPE DSNAME HOSTFILE [--recfm F|FB|V|VB|U] [--lrecl N] [--blksize N]\n"
+                 "         [--density 800|1600] [--created YYYY.DDD]",
+     .summary = "append HOSTFILE as a labelled data set, blocked by the record format (RECFM U,\n"
+                "32760-byte blocks, 1600 bpi and today's date unless given)",
+     .run = put},
+    {.name = "tape get",
+     .synopsis = "tape get TAPE FILENO HOSTFILE",
+     .summary = "copy file FILENO (1, 2, ...) of the tape into HOSTFILE; V and VB records keep\n"
+                "their RDWs",
+     .run = get},
+};
+
+constexpr Command command_line{
+    .name = "tape",
+    .summary = "make, list, fill and read 2400 tape images (AWS format, IBM standard labels), as\n"
+               "the operator's utilities did",
+    .verbs = verbs,
+};
+
 } // namespace
 
+const Command& tape_command_line() {
+    return command_line;
+}
+
 int tape_command(Args args) {
-    if (args.empty()) {
-        return usage_error("give init, ls, put or get");
-    }
-    try {
-        if (args[0] == "init") {
-            return init(args);
-        }
-        if (args[0] == "ls") {
-            return list(args);
-        }
-        if (args[0] == "put") {
-            return put(args);
-        }
-        if (args[0] == "get") {
-            return get(args);
-        }
-    } catch (const std::exception& error) {
-        std::cerr << "m44 tape " << args[0] << ": " << error.what() << "\n";
-        return exit_failure;
-    }
-    return usage_error("unknown tape subcommand '" + args[0] + "'");
+    return dispatch(command_line, args);
 }
 
 } // namespace front::cli

@@ -15,5 +15,6 @@ namespace front::cli {
 //              [--density 800|1600] [--created YYYY.DDD]
 // m44 tape get TAPE FILENO HOSTFILE
 int tape_command(Args args);
+const Command& tape_command_line();
 
 } // namespace front::cli

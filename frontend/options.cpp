@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <charconv>
 #include <chrono>
-#include <iostream>
 
 namespace front::cli {
 
@@ -21,16 +20,13 @@ Options::Options(Args args, std::vector<std::string_view> valued,
             continue;
         }
         if (std::find(valued.begin(), valued.end(), arg) == valued.end()) {
-            m_error = "unknown option " + arg;
-            return;
+            throw UsageError("unknown option " + arg);
         }
         if (i + 1 >= args.size()) {
-            m_error = "option " + arg + " needs a value";
-            return;
+            throw UsageError("option " + arg + " needs a value");
         }
         if (value(arg)) {
-            m_error = "option " + arg + " is given twice";
-            return;
+            throw UsageError("option " + arg + " is given twice");
         }
         m_values.emplace_back(arg, args[++i]);
     }
@@ -49,27 +45,22 @@ bool Options::flag(std::string_view name) const {
     return std::find(m_flags.begin(), m_flags.end(), name) != m_flags.end();
 }
 
-bool Options::usable(std::string_view command) const {
-    if (!m_error.empty()) {
-        std::cerr << "m44 " << command << ": " << m_error << "\n";
-        return false;
+const std::vector<std::string>& Options::words(std::size_t count, std::string_view what) const& {
+    if (m_words.size() < count) {
+        throw UsageError("needs " + std::string(what));
     }
-    if (!m_words.empty()) {
-        std::cerr << "m44 " << command << ": unexpected argument " << m_words.front() << "\n";
-        return false;
+    if (m_words.size() > count) {
+        throw UsageError("unexpected argument " + m_words[count]);
     }
-    return true;
+    return m_words;
 }
 
-std::optional<emu::InstallationConfig> installation_config(const Options& options,
-                                                           std::string_view command) {
+emu::InstallationConfig installation_config(const Options& options) {
     emu::InstallationConfig config;
     if (const auto size = options.value("--storage")) {
         const auto bytes = parse_storage_size(*size);
         if (!bytes) {
-            std::cerr << "m44 " << command << ": --storage " << *size
-                      << ": give 32K, 64K, 128K or 256K\n";
-            return std::nullopt;
+            throw UsageError("--storage " + *size + ": give 32K, 64K, 128K or 256K");
         }
         config.storage_bytes = *bytes;
     }
