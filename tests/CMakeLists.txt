@@ -38,6 +38,49 @@ m44_gtest(system_tests system
 target_link_libraries(system_tests PRIVATE m44_jobs m44_tapes)
 
 # The command line, as a person runs it.
+# m44_cli_test(NAME ARGS words... EXIT n [STDOUT text] [STDERR text] [USAGE SUB]): m44 answers
+# the command line with exactly that exit code, stdout and stderr (\\n a newline; USAGE appends
+# the usage lines of `m44 SUB --help` to the stderr, as a usage error prints them).
+function(m44_cli_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 T "" "EXIT;STDOUT;STDERR;USAGE" "ARGS")
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} -DM44=$<TARGET_FILE:m44> "-DARGS=${T_ARGS}" -DEXIT=${T_EXIT}
+            "-DSTDOUT=${T_STDOUT}" "-DSTDERR=${T_STDERR}" "-DUSAGE=${T_USAGE}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+# README.md's usage block is `m44 --help`; every subcommand and verb answers --help and -h, and
+# refuses an unknown option through the one usage path (tests/cli_help.cmake).
+foreach(mode readme help usage)
+  add_test(NAME cli.help_${mode}
+    COMMAND ${CMAKE_COMMAND} -DM44=$<TARGET_FILE:m44> -DMODE=${mode}
+            -DREADME=${PROJECT_SOURCE_DIR}/README.md -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_help.cmake)
+  set_tests_properties(cli.help_${mode} PROPERTIES LABELS cli)
+endforeach()
+# The usage errors, each naming what is wrong, and the exit codes of m44 --help.
+string(CONCAT unknown_subcommand "m44: unknown subcommand 'frobnicate'\\n"
+  "usage: m44 SUBCOMMAND [ARGUMENTS]; m44 --help lists the subcommands\\n")
+m44_cli_test(unknown_subcommand ARGS frobnicate EXIT 2 STDERR "${unknown_subcommand}")
+m44_cli_test(no_verb ARGS pack EXIT 2
+  STDERR "m44 pack: give init, ls, put, get or check\\n" USAGE pack)
+m44_cli_test(option_without_value ARGS run --out EXIT 2
+  STDERR "m44 run: option --out needs a value\\n" USAGE run)
+m44_cli_test(bad_option_value ARGS run --every 25 EXIT 2
+  STDERR "m44 run: --every 25: give 1 to 24 (every nth frame)\\n" USAGE run)
+m44_cli_test(step_needs_window ARGS run --step EXIT 2
+  STDERR "m44 run: --step needs --window\\n" USAGE run)
+m44_cli_test(extra_argument ARGS config 64K EXIT 2
+  STDERR "m44 config: unexpected argument 64K\\n" USAGE config)
+m44_cli_test(storage_not_a_size ARGS list --storage 64Q EXIT 2
+  STDERR "m44 list: --storage 64Q: give 32K, 64K, 128K or 256K\\n" USAGE list)
+m44_cli_test(bad_verb_option_value ARGS pack init x.2314 VOL001 --vtoc-tracks 20 EXIT 2
+  STDERR "m44 pack init: --vtoc-tracks 20: give a number 0-19\\n" USAGE pack)
+m44_cli_test(missing_argument ARGS tape get t.aws 1 EXIT 2
+  STDERR "m44 tape get: needs TAPE, FILENO and HOSTFILE\\n" USAGE tape)
+add_test(NAME cli.exit_codes_in_help COMMAND m44 --help)
+set_tests_properties(cli.exit_codes_in_help PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "exit codes:\n  0  done\n  1  understood but not done:.*\n  2  a usage error:")
 add_test(NAME cli.help COMMAND m44 --help)
 set_tests_properties(cli.help PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "run.*config.*deck")
@@ -58,7 +101,7 @@ set_tests_properties(cli.config_validates PROPERTIES LABELS cli
 # `m44 lib` (tests/animsys/cmd_lib_test.cpp runs it on packs; these check the binary's wiring).
 add_test(NAME cli.lib_in_help COMMAND m44 --help)
 set_tests_properties(cli.lib_in_help PROPERTIES LABELS cli
-  PASS_REGULAR_EXPRESSION "lib format PACK \\| lib ls PACK \\[LIBRARY\\]")
+  PASS_REGULAR_EXPRESSION "m44 lib format PACK\nm44 lib ls PACK \\[LIBRARY\\]\n")
 add_test(NAME cli.lib_missing_pack COMMAND m44 lib ls ${CMAKE_CURRENT_BINARY_DIR}/no_such.2314)
 set_tests_properties(cli.lib_missing_pack PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "m44 lib ls: 2314 pack '.*no_such.2314': no such file")
@@ -69,10 +112,12 @@ add_test(NAME cli.lib_load_flow
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/lib_load_flow -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/lib_load_flow.cmake)
 set_tests_properties(cli.lib_load_flow PROPERTIES LABELS cli)
-add_test(NAME cli.lib_usage_error COMMAND m44 lib ls)
-set_tests_properties(cli.lib_usage_error PROPERTIES LABELS cli WILL_FAIL TRUE)
-add_test(NAME cli.bad_storage_size COMMAND m44 list --storage 100K)
-set_tests_properties(cli.bad_storage_size PROPERTIES LABELS cli WILL_FAIL TRUE)
+m44_cli_test(lib_usage_error ARGS lib ls EXIT 2 STDERR "m44 lib ls: needs PACK\\n" USAGE lib)
+# A size the Model 44 cannot have is the installation's configuration error (exit 1); a SIZE
+# that is no size at all is a usage error (exit 2).
+string(CONCAT no_such_storage "m44 list: installation:\\n"
+  "storage: 102400 bytes; a Model 44 has 32768, 65536, 131072 or 262144\\n")
+m44_cli_test(bad_storage_size ARGS list --storage 100K EXIT 1 STDERR "${no_such_storage}")
 add_test(NAME cli.deck_check_long_card
   COMMAND m44 deck check ${CMAKE_CURRENT_SOURCE_DIR}/data/long_card.deck)
 set_tests_properties(cli.deck_check_long_card PROPERTIES LABELS cli
@@ -102,8 +147,8 @@ m44_keeps_output_test(list_bad_deck_keeps_listing "card 3" list --deck ${long_ca
 m44_keeps_output_test(deck_punch_directory_keeps_output "not a regular file"
   deck punch ${CMAKE_CURRENT_SOURCE_DIR}/data @OUT@)
 
-add_test(NAME cli.repeated_option_is_refused COMMAND m44 list --storage 64K --storage 32K)
-set_tests_properties(cli.repeated_option_is_refused PROPERTIES LABELS cli WILL_FAIL TRUE)
+m44_cli_test(repeated_option_is_refused ARGS list --storage 64K --storage 32K EXIT 2
+  STDERR "m44 list: option --storage is given twice\\n" USAGE list)
 add_test(NAME cli.listing_file COMMAND m44 list --listing ${CMAKE_CURRENT_BINARY_DIR}/demo.listing)
 set_tests_properties(cli.listing_file PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "1403 printer output written to")
