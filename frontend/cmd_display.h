@@ -8,8 +8,8 @@
 
 namespace front::cli {
 
-// m44 display BUFFERFILE [--regenerations N] [--buffer 4K|8K] [--strokes] [--png OUT]
-//                        [--window]
+// `m44 display ARGS` through dispatch(), returning the exit code; display_command_line() is its
+// Command, the usage `m44 display --help` prints.
 int display_command(Args args);
 const Command& display_command_line();
 

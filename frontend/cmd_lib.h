@@ -19,10 +19,8 @@
 
 namespace front::cli {
 
-// m44 lib format PACK
-// m44 lib ls PACK [LIBRARY]            LIBRARY: UPIC SPIC SEQ ANGT CC SCN FLM SEQFS
-// m44 lib dump PACK LIBRARY NAME[.B]
-// m44 lib load PACK DECK [--replace] [--core-map PNG] [--listing FILE]
+// `m44 lib ARGS` through dispatch(), returning the exit code; lib_command_line() is its
+// Command, the usage `m44 lib --help` prints.
 int lib_command(Args args);
 const Command& lib_command_line();
 // The load verb (cmd_lib_load.cpp): the batch load job of R-I6 on the pack, run by lib_command

@@ -10,13 +10,8 @@
 
 namespace front::cli {
 
-// m44 pack init PACK VOLSER [--owner NAME] [--vtoc-tracks N] [--alternates]
-// m44 pack ls PACK
-// m44 pack put PACK DSNAME HOSTFILE [--recfm F|FB|V|VB|U] [--lrecl N] [--blksize N]
-//              [--member NAME] [--binary] [--space TRK|CYL] [--primary N] [--secondary N]
-//              [--directory N]
-// m44 pack get PACK DSNAME[(MEMBER)] HOSTFILE [--binary]
-// m44 pack check PACK
+// `m44 pack ARGS` through dispatch(), returning the exit code; pack_command_line() is its
+// Command, the usage `m44 pack --help` prints.
 int pack_command(Args args);
 const Command& pack_command_line();
 

@@ -6,8 +6,8 @@
 
 namespace front::cli {
 
-// m44 plot TAPE OUTDIR [--tiff] [--fine N] [--lens 16mm|35mm|TV|full] [--raster 1024|4096]
-//                      [--negative] [--contact-sheet] [--mp4]
+// `m44 plot ARGS` through dispatch(), returning the exit code; plot_command_line() is its
+// Command, the usage `m44 plot --help` prints.
 int plot_command(Args args);
 const Command& plot_command_line();
 

@@ -12,7 +12,6 @@
 
 #include <charconv>
 #include <chrono>
-#include <exception>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>

@@ -9,11 +9,8 @@
 
 namespace front::cli {
 
-// m44 tape init TAPE VOLSER [--owner NAME]
-// m44 tape ls TAPE
-// m44 tape put TAPE DSNAME HOSTFILE [--recfm F|FB|V|VB|U] [--lrecl N] [--blksize N]
-//              [--density 800|1600] [--created YYYY.DDD]
-// m44 tape get TAPE FILENO HOSTFILE
+// `m44 tape ARGS` through dispatch(), returning the exit code; tape_command_line() is its
+// Command, the usage `m44 tape --help` prints.
 int tape_command(Args args);
 const Command& tape_command_line();
 
