@@ -18,7 +18,7 @@
 #include <iostream>
 #include <sstream>
 
-namespace emu::cli {
+namespace front::cli {
 
 namespace {
 
@@ -26,19 +26,6 @@ using anim::IndexId;
 using anim::IndexRow;
 using anim::LibraryId;
 using lib::Columns;
-
-constexpr std::string_view usage =
-    "usage: m44 lib format PACK\n"
-    "       m44 lib ls PACK [LIBRARY]\n"
-    "       m44 lib dump PACK LIBRARY NAME[.B]\n"
-    "       m44 lib load PACK DECK [--replace] [--core-map PNG] [--listing FILE]\n"
-    "LIBRARY is UPIC, SPIC, SEQ, ANGT, CC, SCN, FLM or SEQFS; ls lists them all by default.\n"
-    "NAME.B names a UPIC A.B (.B a standalone UPIC) or a frame set and its base SPIC.\n";
-
-int usage_error(const std::string& problem) {
-    std::cerr << "m44 lib: " << problem << "\n" << usage;
-    return exit_usage;
-}
 
 // The words people type for the libraries, in `ls` order (fig 3.1's indexes IA-IH, IJ).
 struct LibraryWord {
@@ -63,8 +50,8 @@ IndexId library_of(const std::string& word) {
             return w.index;
         }
     }
-    throw InputError("unknown library '" + word +
-                     "': give UPIC, SPIC, SEQ, ANGT, CC, SCN, FLM or SEQFS");
+    throw emu::InputError("unknown library '" + word +
+                          "': give UPIC, SPIC, SEQ, ANGT, CC, SCN, FLM or SEQFS");
 }
 
 constexpr std::array<LibraryId, anim::library_count> every_library{
@@ -73,7 +60,7 @@ constexpr std::array<LibraryId, anim::library_count> every_library{
     LibraryId::scnt, LibraryId::work, LibraryId::xref};
 
 // "12.345 ms", from integer nanoseconds (time is never a float).
-std::string ms_text(Ticks ns) {
+std::string ms_text(emu::Ticks ns) {
     char text[40];
     std::snprintf(text, sizeof text, "%llu.%03llu MS",
                   static_cast<unsigned long long>(ns / 1'000'000),
@@ -163,17 +150,18 @@ std::string row_name(IndexId index, const IndexRow& row) {
 class PackSession {
 public:
     PackSession(const std::string& path, bool writable)
-        : m_path(path), m_machine(std::make_unique<Installation>(
-                            InstallationConfig{}, HostBindings{.printer_paper = &m_paper,
-                                                               .console_paper = &m_typewriter,
-                                                               .console_keyboard = nullptr})) {
+        : m_path(path),
+          m_machine(std::make_unique<emu::Installation>(
+              emu::InstallationConfig{}, emu::HostBindings{.printer_paper = &m_paper,
+                                                           .console_paper = &m_typewriter,
+                                                           .console_keyboard = nullptr})) {
         m_machine->disk(0).mount(dev::CkdImage::open(
             path, writable ? dev::CkdImage::Access::read_write : dev::CkdImage::Access::read_only));
         try {
             m_services.mount(0);
-        } catch (const InputError& error) {
-            throw InputError("pack " + path + " holds no OS/360 volume (" + error.what() +
-                             "): run m44 pack init");
+        } catch (const emu::InputError& error) {
+            throw emu::InputError("pack " + path + " holds no OS/360 volume (" + error.what() +
+                                  "): run m44 pack init");
         }
         m_volser = m_services.volumes().at(0);
     }
@@ -194,41 +182,40 @@ public:
             try {
                 m_services.close(m_services.open(anim::index_dsname(index)));
                 any = true;
-            } catch (const InputError&) {
+            } catch (const emu::InputError&) {
                 // not there
             }
         }
         if (!any) {
-            throw InputError("PACK " + m_path +
-                             " HOLDS NO ANIMATION LIBRARIES: RUN m44 lib format");
+            throw emu::InputError("PACK " + m_path +
+                                  " HOLDS NO ANIMATION LIBRARIES: RUN m44 lib format");
         }
         m_libraries.open();
     }
 
     anim::Libraries& libraries() { return m_libraries; }
     const std::string& volser() const { return m_volser; }
-    Ticks now() { return m_machine->supervisor().now(); }
+    emu::Ticks now() { return m_machine->supervisor().now(); }
 
 private:
     std::string m_path;
     std::ostringstream m_paper;
     std::ostringstream m_typewriter;
-    std::unique_ptr<Installation> m_machine;
-    DatasetServices m_services{*m_machine};
+    std::unique_ptr<emu::Installation> m_machine;
+    emu::DatasetServices m_services{*m_machine};
     anim::Libraries m_libraries{*m_machine, m_services, 0};
     std::string m_volser;
 };
 
 // --- format ----------------------------------------------------------------------------------
 
-int format(const std::vector<std::string>& words) {
-    if (words.size() != 1) {
-        return usage_error("format needs PACK");
-    }
+int format(Args args) {
+    const Options options(args, {}, {});
+    const std::vector<std::string>& words = options.words(1, "PACK");
     PackSession pack(words[0], true);
-    const Ticks start = pack.now();
+    const emu::Ticks start = pack.now();
     pack.libraries().format();
-    const Ticks took = pack.now() - start;
+    const emu::Ticks took = pack.now() - start;
     std::cout << "m44 lib: the animation libraries formatted on volume " << pack.volser() << " ("
               << words[0] << "):\n";
     for (const IndexId index : anim::all_indexes) {
@@ -413,10 +400,11 @@ bool list_index(anim::Libraries& libraries, std::unique_ptr<lib::ScratchCore>& s
     return readable;
 }
 
-int list(const std::vector<std::string>& words) {
-    if (words.empty() || words.size() > 2) {
-        return usage_error("ls needs PACK and, if you like, one LIBRARY");
-    }
+int list(Args args) {
+    const Options options(args, {}, {});
+    // PACK, and one LIBRARY if you like.
+    const std::vector<std::string>& words =
+        options.words(options.words().size() < 2 ? 1 : 2, "PACK");
     std::vector<IndexId> indexes;
     if (words.size() == 2) {
         indexes.push_back(library_of(words[1]));
@@ -428,7 +416,7 @@ int list(const std::vector<std::string>& words) {
     PackSession pack(words[0], false);
     pack.open_libraries();
     const anim::LibraryCounters before = pack.libraries().counters();
-    const Ticks start = pack.now();
+    const emu::Ticks start = pack.now();
     std::unique_ptr<lib::ScratchCore> scratch;
     bool readable = true;
     std::cout << "ANIMATION LIBRARIES ON VOLUME " << pack.volser() << " (" << words[0] << ")\n";
@@ -460,12 +448,12 @@ Target parse_target(IndexId index, const std::string& text) {
         return {text, {}, false};
     }
     if (index != IndexId::upic && index != IndexId::seqfs) {
-        throw InputError("'" + text + "': a " + anim::index_short_name(index) +
-                         " name has no .B part");
+        throw emu::InputError("'" + text + "': a " + anim::index_short_name(index) +
+                              " name has no .B part");
     }
     Target target{text.substr(0, dot), text.substr(dot + 1), true};
     if (target.name2.empty() || target.name2.find('.') != std::string::npos) {
-        throw InputError("'" + text + "': give NAME, NAME.B or .B");
+        throw emu::InputError("'" + text + "': give NAME, NAME.B or .B");
     }
     return target;
 }
@@ -492,12 +480,12 @@ IndexRow resolve(anim::Libraries& libraries, IndexId index, const Target& target
             for (const IndexRow& row : same) {
                 names += (names.empty() ? "" : ", ") + row_name(index, row);
             }
-            throw InputError(std::string(anim::index_item_word(index)) + " " + target.name +
-                             " is ambiguous in " + dsname + ": give one of " + names);
+            throw emu::InputError(std::string(anim::index_item_word(index)) + " " + target.name +
+                                  " is ambiguous in " + dsname + ": give one of " + names);
         }
     }
-    throw InputError(anim::item_text(anim::ItemRef{index, target.name, target.name2}) +
-                     " is not in " + dsname);
+    throw emu::InputError(anim::item_text(anim::ItemRef{index, target.name, target.name2}) +
+                          " is not in " + dsname);
 }
 
 std::string kind_text(IndexId index, std::uint8_t kind) {
@@ -655,17 +643,16 @@ void print_row(anim::Libraries& libraries, IndexId index, const IndexRow& row, s
     out << "  BYTES 24-31 X'" << hex << "' " << meaning << "\n";
 }
 
-int dump(const std::vector<std::string>& words) {
-    if (words.size() != 3) {
-        return usage_error("dump needs PACK, LIBRARY and NAME");
-    }
+int dump(Args args) {
+    const Options options(args, {}, {});
+    const std::vector<std::string>& words = options.words(3, "PACK, LIBRARY and NAME");
     const IndexId index = library_of(words[1]);
     const Target target = parse_target(index, words[2]);
     PackSession pack(words[0], false);
     pack.open_libraries();
     anim::Libraries& libraries = pack.libraries();
     const anim::LibraryCounters before = libraries.counters();
-    const Ticks start = pack.now();
+    const emu::Ticks start = pack.now();
     const IndexRow row = resolve(libraries, index, target);
     print_row(libraries, index, row, std::cout);
     lib::RawItem item{.library = static_cast<lib::LibraryName>(index),
@@ -699,10 +686,10 @@ int dump(const std::vector<std::string>& words) {
                 }
             }
             if (at.row != row.addr) {
-                throw InputError(std::string(anim::index_dsname(index)) + " row " +
-                                 std::to_string(row.row) + ": ADDR field names row " +
-                                 std::to_string(row.addr) + " of " + anim::index_dsname(picture) +
-                                 ", which is not in use");
+                throw emu::InputError(std::string(anim::index_dsname(index)) + " row " +
+                                      std::to_string(row.row) + ": ADDR field names row " +
+                                      std::to_string(row.addr) + " of " +
+                                      anim::index_dsname(picture) + ", which is not in use");
             }
             print_row(libraries, picture, at, std::cout);
             std::cout << "\n";
@@ -725,47 +712,53 @@ int dump(const std::vector<std::string>& words) {
     return exit_ok;
 }
 
-// The verbs of `m44 lib`.
-struct Verb {
-    std::string_view name;
-    int (*run)(const std::vector<std::string>&);
+constexpr std::string_view library_note =
+    "LIBRARY is UPIC, SPIC, SEQ, ANGT, CC, SCN, FLM or SEQFS; ls lists them all by default.\n"
+    "NAME.B names a UPIC A.B (.B a standalone UPIC) or a frame set and its base SPIC.";
+
+constexpr Command verbs[] = {
+    {.name = "lib format",
+     .synopsis = "lib format PACK",
+     .summary = "allocate the animation libraries and their indexes on the pack's volume",
+     .run = format},
+    {.name = "lib ls",
+     .synopsis = "lib ls PACK [LIBRARY]",
+     .summary = "list the libraries' indexes as the 2250's library screens do, with the emulated\n"
+                "time the listing took",
+     .run = list,
+     .notes = library_note},
+    {.name = "lib dump",
+     .synopsis = "lib dump PACK LIBRARY NAME[.B]",
+     .summary = "dump one item: its index row, its bytes in hex and EBCDIC, and its fields\n"
+                "decoded row by row",
+     .run = dump,
+     .notes = library_note},
+    {.name = "lib load",
+     .synopsis = "lib load PACK DECK [--replace] [--core-map PNG] [--listing FILE]",
+     .summary =
+         "load a card deck of items (the batch input) through the 2540 into the libraries,\n"
+         "the listing on the 1403 (or in FILE); --replace files items over ones of the same\n"
+         "name; --core-map draws the core map after the load",
+     .run = lib_load},
 };
-constexpr std::array verbs{
-    Verb{"format", format},
-    Verb{"ls", list},
-    Verb{"dump", dump},
+
+constexpr Command command_line{
+    .name = "lib",
+    .summary = "the librarian's view of the animation libraries on a 2314 pack: allocate them,\n"
+               "list their indexes as the 2250 screens do, dump one item decoded, load a card\n"
+               "deck of items (the batch input) with its core map",
+    .verbs = verbs,
+    .notes = library_note,
 };
 
 } // namespace
 
-int lib_command(Args args) {
-    if (args.empty()) {
-        return usage_error("give format, ls, dump or load");
-    }
-    const std::string verb = args[0];
-    if (verb == "load") { // it has options of its own (cmd_lib_load.cpp)
-        try {
-            return lib_load_command(args.subspan(1));
-        } catch (const std::exception& problem) {
-            std::cerr << "m44 lib load: " << problem.what() << "\n";
-            return exit_failure;
-        }
-    }
-    const Options options(args.subspan(1), {}, {});
-    if (!options.error().empty()) {
-        return usage_error(options.error());
-    }
-    for (const Verb& v : verbs) {
-        if (verb == v.name) {
-            try {
-                return v.run(options.words());
-            } catch (const std::exception& problem) {
-                std::cerr << "m44 lib " << verb << ": " << problem.what() << "\n";
-                return exit_failure;
-            }
-        }
-    }
-    return usage_error("unknown lib command '" + verb + "'");
+const Command& lib_command_line() {
+    return command_line;
 }
 
-} // namespace emu::cli
+int lib_command(Args args) {
+    return dispatch(command_line, args);
+}
+
+} // namespace front::cli

@@ -17,15 +17,15 @@
 #include <string>
 #include <vector>
 
-namespace emu::cli {
+namespace front::cli {
 
-// m44 lib format PACK
-// m44 lib ls PACK [LIBRARY]            LIBRARY: UPIC SPIC SEQ ANGT CC SCN FLM SEQFS
-// m44 lib dump PACK LIBRARY NAME[.B]
-// m44 lib load PACK DECK [--replace] [--core-map PNG] [--listing FILE]
+// `m44 lib ARGS` through dispatch(), returning the exit code; lib_command_line() is its
+// Command, the usage `m44 lib --help` prints.
 int lib_command(Args args);
-// The load verb (cmd_lib_load.cpp): the batch load job of R-I6 on the pack.
-int lib_load_command(Args args);
+const Command& lib_command_line();
+// The load verb (cmd_lib_load.cpp): the batch load job of R-I6 on the pack, run by lib_command
+// (a wrong command line is a UsageError for its dispatch).
+int lib_load(Args args);
 
 // The item decoders of `m44 lib dump` (cmd_lib_dump.cpp, cmd_lib_tables.cpp; their shared
 // pieces in cmd_lib_decode.h), apart from the library access of cmd_lib.cpp.
@@ -103,4 +103,4 @@ std::string e_text(double value);
 
 } // namespace lib
 
-} // namespace emu::cli
+} // namespace front::cli

@@ -18,7 +18,7 @@
 #include <iostream>
 #include <sstream>
 
-namespace emu::cli {
+namespace front::cli {
 
 namespace {
 
@@ -31,20 +31,6 @@ emu::dasd::DasdDate host_today() {
 
 using emu::dasd::Bytes;
 
-constexpr std::string_view usage =
-    "usage: m44 pack init PACK VOLSER [--owner NAME] [--vtoc-tracks N] [--alternates]\n"
-    "       m44 pack ls PACK\n"
-    "       m44 pack put PACK DSNAME HOSTFILE [--recfm F|FB|V|VB|U] [--lrecl N] [--blksize N]\n"
-    "                    [--member NAME] [--binary] [--space TRK|CYL] [--primary N]\n"
-    "                    [--secondary N] [--directory N]\n"
-    "       m44 pack get PACK DSNAME[(MEMBER)] HOSTFILE [--binary]\n"
-    "       m44 pack check PACK\n";
-
-int usage_error(const std::string& problem) {
-    std::cerr << "m44 pack: " << problem << "\n" << usage;
-    return exit_usage;
-}
-
 std::uint32_t number_option(const Options& options, std::string_view name, std::uint32_t fallback,
                             std::uint32_t max = 0xFFFF) {
     const auto text = options.value(name);
@@ -53,24 +39,23 @@ std::uint32_t number_option(const Options& options, std::string_view name, std::
     }
     const auto value = parse_number(*text);
     if (!value || *value > max) {
-        throw ConfigError(std::string(name) + " " + *text + ": give a number 0-" +
-                          std::to_string(max));
+        throw UsageError(std::string(name) + " " + *text + ": give a number 0-" +
+                         std::to_string(max));
     }
     return *value;
 }
 
-int init(const std::vector<std::string>& words, const Options& options) {
-    if (words.size() != 2) {
-        return usage_error("init needs PACK and VOLSER");
-    }
+int init(Args args) {
+    const Options options(args, {"--owner", "--vtoc-tracks"}, {"--alternates"});
+    const std::vector<std::string>& words = options.words(2, "PACK and VOLSER");
     const std::filesystem::path pack = words[0];
     if (std::filesystem::exists(pack)) {
-        throw ConfigError("pack '" + pack.string() + "' already exists; init makes a new one");
+        throw emu::ConfigError("pack '" + pack.string() + "' already exists; init makes a new one");
     }
     const auto vtoc = static_cast<std::uint16_t>(
         number_option(options, "--vtoc-tracks", emu::dasd::Volume::default_vtoc_tracks, 19));
     if (auto problem = emu::dasd::volser_problem(words[1])) {
-        throw ConfigError(*problem);
+        throw emu::ConfigError(*problem);
     }
     // Built beside the target and renamed when complete: a kill leaves no half volume.
     std::filesystem::path building = pack;
@@ -97,10 +82,9 @@ std::string date_text(const emu::dasd::DasdDate& date) {
     return out.str();
 }
 
-int list(const std::vector<std::string>& words) {
-    if (words.size() != 1) {
-        return usage_error("ls needs PACK");
-    }
+int list(Args args) {
+    const Options options(args, {}, {});
+    const std::vector<std::string>& words = options.words(1, "PACK");
     dev::CkdImage image = dev::CkdImage::open(words[0], dev::CkdImage::Access::read_only);
     emu::dasd::ImageVolumeStore store(image);
     emu::dasd::Volume volume(store);
@@ -161,12 +145,12 @@ std::vector<Bytes> make_blocks(const std::string& host, const std::string& what,
     if (binary) {
         const std::size_t size = format == emu::dasd::recfm_u ? a.blksize : a.lrecl;
         if (format == emu::dasd::recfm_v) {
-            throw ConfigError("--binary is for RECFM F, FB or U");
+            throw UsageError("--binary is for RECFM F, FB or U");
         }
         if (format == emu::dasd::recfm_f && host.size() % size != 0) {
-            throw InputError(what + ": " + std::to_string(host.size()) +
-                             " bytes are not a whole number of " + std::to_string(size) +
-                             "-byte records");
+            throw emu::InputError(what + ": " + std::to_string(host.size()) +
+                                  " bytes are not a whole number of " + std::to_string(size) +
+                                  "-byte records");
         }
         for (std::size_t at = 0; at < host.size(); at += size) {
             const std::string_view part = std::string_view(host).substr(at, size);
@@ -175,32 +159,32 @@ std::vector<Bytes> make_blocks(const std::string& host, const std::string& what,
     } else {
         const std::vector<std::string> lines = host_lines(host);
         for (std::size_t n = 0; n < lines.size(); ++n) {
-            const EbcdicConversion converted = to_ebcdic_strict(lines[n]);
+            const emu::EbcdicConversion converted = emu::to_ebcdic_strict(lines[n]);
             const std::string place = what + " line " + std::to_string(n + 1);
             if (!converted.ok()) {
-                throw InputError(place + " column " + std::to_string(converted.bad_index + 1) +
-                                 ": " + describe_ebcdic_error(converted));
+                throw emu::InputError(place + " column " + std::to_string(converted.bad_index + 1) +
+                                      ": " + emu::describe_ebcdic_error(converted));
             }
             Bytes record = converted.bytes;
             if (format == emu::dasd::recfm_f) {
                 if (record.size() > a.lrecl) {
-                    throw InputError(place + " is " + std::to_string(record.size()) +
-                                     " characters; LRECL is " + std::to_string(a.lrecl));
+                    throw emu::InputError(place + " is " + std::to_string(record.size()) +
+                                          " characters; LRECL is " + std::to_string(a.lrecl));
                 }
                 record.resize(a.lrecl, 0x40);
             } else if (format == emu::dasd::recfm_v) {
                 if (record.size() + 4 > a.lrecl) {
-                    throw InputError(place + " is " + std::to_string(record.size()) +
-                                     " characters; LRECL " + std::to_string(a.lrecl) + " holds " +
-                                     std::to_string(a.lrecl - 4));
+                    throw emu::InputError(place + " is " + std::to_string(record.size()) +
+                                          " characters; LRECL " + std::to_string(a.lrecl) +
+                                          " holds " + std::to_string(a.lrecl - 4));
                 }
                 Bytes rdw = with_length(static_cast<std::uint16_t>(record.size() + 4));
                 record.insert(record.begin(), rdw.begin(), rdw.end());
             } else {
                 if (record.empty() || record.size() > a.blksize) {
-                    throw InputError(place + " is " + std::to_string(record.size()) +
-                                     " characters; RECFM U blocks are 1-" +
-                                     std::to_string(a.blksize));
+                    throw emu::InputError(place + " is " + std::to_string(record.size()) +
+                                          " characters; RECFM U blocks are 1-" +
+                                          std::to_string(a.blksize));
                 }
             }
             records.push_back(std::move(record));
@@ -232,14 +216,14 @@ emu::dasd::DatasetAttributes attributes_from(const Options& options, bool binary
     const std::string recfm = options.value("--recfm").value_or(binary ? "U" : "FB");
     const auto parsed = emu::dasd::parse_recfm(recfm);
     if (!parsed) {
-        throw ConfigError("--recfm " + recfm + ": give F, FB, V, VB or U");
+        throw UsageError("--recfm " + recfm + ": give F, FB, V, VB or U");
     }
     a.recfm = *parsed;
     const std::uint8_t format = a.recfm & emu::dasd::recfm_format_mask;
     const bool blocked = (a.recfm & emu::dasd::recfm_blocked) != 0;
     const std::uint32_t lrecl_default = format == emu::dasd::recfm_f   ? 80
                                         : format == emu::dasd::recfm_v ? 255
-                                                                  : 0;
+                                                                       : 0;
     a.lrecl = static_cast<std::uint16_t>(number_option(options, "--lrecl", lrecl_default, 32760));
     std::uint32_t blksize = 0;
     if (format == emu::dasd::recfm_f) {
@@ -253,16 +237,18 @@ emu::dasd::DatasetAttributes attributes_from(const Options& options, bool binary
     return a;
 }
 
-int put(const std::vector<std::string>& words, const Options& options) {
-    if (words.size() != 3) {
-        return usage_error("put needs PACK, DSNAME and HOSTFILE");
-    }
+int put(Args args) {
+    const Options options(args,
+                          {"--recfm", "--lrecl", "--blksize", "--member", "--space", "--primary",
+                           "--secondary", "--directory"},
+                          {"--binary"});
+    const std::vector<std::string>& words = options.words(3, "PACK, DSNAME and HOSTFILE");
     if (auto problem = emu::dasd::dataset_name_problem(words[1])) {
-        throw InputError(*problem);
+        throw emu::InputError(*problem);
     }
     const bool binary = options.flag("--binary");
     emu::dasd::DatasetAttributes attributes = attributes_from(options, binary);
-    const std::string host = read_host_file(words[2], "host file");
+    const std::string host = emu::read_host_file(words[2], "host file");
     dev::CkdImage image = dev::CkdImage::open(words[0]);
     emu::dasd::ImageVolumeStore store(image);
     emu::dasd::Volume volume(store);
@@ -271,7 +257,7 @@ int put(const std::vector<std::string>& words, const Options& options) {
     emu::dasd::SpaceRequest space;
     const std::string unit = options.value("--space").value_or("TRK");
     if (unit != "TRK" && unit != "CYL") {
-        throw ConfigError("--space " + unit + ": give TRK or CYL");
+        throw UsageError("--space " + unit + ": give TRK or CYL");
     }
     space.unit = unit == "CYL" ? emu::dasd::SpaceUnit::cylinders : emu::dasd::SpaceUnit::tracks;
     const auto member = options.value("--member");
@@ -283,7 +269,7 @@ int put(const std::vector<std::string>& words, const Options& options) {
         return exit_ok;
     }
     if (auto problem = emu::dasd::member_name_problem(*member)) {
-        throw InputError(*problem);
+        throw emu::InputError(*problem);
     }
     if (const auto existing = volume.find(words[1])) {
         // An existing PDS keeps its DCB: the member is blocked by it.
@@ -303,8 +289,9 @@ int put(const std::vector<std::string>& words, const Options& options) {
         const std::uint32_t needed =
             1 + space.directory_blocks / 17 +
             static_cast<std::uint32_t>(blocks.size() + 1 + per_track - 1) / per_track;
-        space.primary = number_option(
-            options, "--primary", space.unit == emu::dasd::SpaceUnit::cylinders ? 1 : needed + 10, 4000);
+        space.primary =
+            number_option(options, "--primary",
+                          space.unit == emu::dasd::SpaceUnit::cylinders ? 1 : needed + 10, 4000);
         space.secondary = number_option(options, "--secondary", 10, 4000);
         volume.allocate(words[1], attributes, space);
     }
@@ -317,7 +304,7 @@ int put(const std::vector<std::string>& words, const Options& options) {
 std::string text_of(const std::vector<Bytes>& blocks, const emu::dasd::Format1Dscb& f1) {
     std::string out;
     auto line = [&](std::span<const std::uint8_t> record) {
-        std::string text = from_ebcdic_to_utf8(record);
+        std::string text = emu::from_ebcdic_to_utf8(record);
         while (!text.empty() && text.back() == ' ') {
             text.pop_back();
         }
@@ -335,8 +322,8 @@ std::string text_of(const std::vector<Bytes>& blocks, const emu::dasd::Format1Ds
             while (at + 4 <= block.size()) {
                 const std::size_t rdw = emu::dasd::get_u16(all.subspan(at, 2));
                 if (rdw < 4 || at + rdw > block.size()) {
-                    throw InputError(f1.dsname + ": a RECFM V record whose RDW is " +
-                                     std::to_string(rdw));
+                    throw emu::InputError(f1.dsname + ": a RECFM V record whose RDW is " +
+                                          std::to_string(rdw));
                 }
                 line(all.subspan(at + 4, rdw - 4));
                 at += rdw;
@@ -348,15 +335,14 @@ std::string text_of(const std::vector<Bytes>& blocks, const emu::dasd::Format1Ds
     return out;
 }
 
-int get(const std::vector<std::string>& words, const Options& options) {
-    if (words.size() != 3) {
-        return usage_error("get needs PACK, DSNAME[(MEMBER)] and HOSTFILE");
-    }
+int get(Args args) {
+    const Options options(args, {}, {"--binary"});
+    const std::vector<std::string>& words = options.words(3, "PACK, DSNAME[(MEMBER)] and HOSTFILE");
     std::string dsname = words[1];
     std::optional<std::string> member;
     if (const std::size_t open = dsname.find('('); open != std::string::npos) {
         if (dsname.back() != ')') {
-            return usage_error("'" + dsname + "': give DSNAME(MEMBER)");
+            throw UsageError("'" + dsname + "': give DSNAME(MEMBER)");
         }
         member = dsname.substr(open + 1, dsname.size() - open - 2);
         dsname.resize(open);
@@ -367,11 +353,11 @@ int get(const std::vector<std::string>& words, const Options& options) {
     volume.set_today(host_today());
     const auto dataset = volume.find(dsname);
     if (!dataset) {
-        throw InputError("dataset " + dsname + " is not on volume " + volume.label().volser);
+        throw emu::InputError("dataset " + dsname + " is not on volume " + volume.label().volser);
     }
     const std::vector<Bytes> blocks =
         member ? volume.read_member(dsname, *member) : volume.read_sequential(dsname);
-    ReplacingFile out(words[2], "host file");
+    emu::ReplacingFile out(words[2], "host file");
     if (options.flag("--binary")) {
         for (const Bytes& block : blocks) {
             out.stream().write(reinterpret_cast<const char*>(block.data()),
@@ -385,10 +371,9 @@ int get(const std::vector<std::string>& words, const Options& options) {
     return exit_ok;
 }
 
-int check(const std::vector<std::string>& words) {
-    if (words.size() != 1) {
-        return usage_error("check needs PACK");
-    }
+int check(Args args) {
+    const Options options(args, {}, {});
+    const std::vector<std::string>& words = options.words(1, "PACK");
     dev::CkdImage image = dev::CkdImage::open(words[0], dev::CkdImage::Access::read_only);
     const emu::dasd::CheckReport report = emu::dasd::check_pack(image);
     for (const emu::dasd::Finding& finding : report.findings) {
@@ -400,42 +385,50 @@ int check(const std::vector<std::string>& words) {
     return report.accepted() ? exit_ok : exit_failure;
 }
 
+constexpr Command verbs[] = {
+    {.name = "pack init",
+     .synopsis = "pack init PACK VOLSER [--owner NAME] [--vtoc-tracks N] [--alternates]",
+     .summary = "write a new OS/360 volume on a new 2314 pack image: IPL records, VOL1 and a\n"
+                "VTOC of N tracks (--alternates adds the alternate cylinders)",
+     .run = init},
+    {.name = "pack ls",
+     .synopsis = "pack ls PACK",
+     .summary = "list the VTOC: every dataset with its DCB, tracks and extents",
+     .run = list},
+    {.name = "pack put",
+     .synopsis = "pack put PACK DSNAME HOSTFILE [--recfm F|FB|V|VB|U] [--lrecl N] [--blksize N]\n"
+                 "         [--member NAME] [--binary] [--space TRK|CYL] [--primary N]\n"
+                 "         [--secondary N] [--directory N]",
+     .summary = "store HOSTFILE as a sequential dataset, or with --member as a member of a PDS;\n"
+                "lines become EBCDIC records (--binary: the bytes as they are)",
+     .run = put},
+    {.name = "pack get",
+     .synopsis = "pack get PACK DSNAME[(MEMBER)] HOSTFILE [--binary]",
+     .summary = "copy a dataset or a member into HOSTFILE as lines of text (--binary: the blocks\n"
+                "as they are)",
+     .run = get},
+    {.name = "pack check",
+     .synopsis = "pack check PACK",
+     .summary = "run the strict pack checker: the image, VOL1, the VTOC and every extent; exit 1\n"
+                "when it rejects the pack",
+     .run = check},
+};
+
+constexpr Command command_line{
+    .name = "pack",
+    .summary = "make, list, fill, read and check OS/360 volumes on 2314 pack images (Hercules\n"
+               "CKD), as the operator's utilities did",
+    .verbs = verbs,
+};
+
 } // namespace
 
-int pack_command(Args args) {
-    if (args.empty()) {
-        return usage_error("give init, ls, put, get or check");
-    }
-    const std::string verb = args[0];
-    const Options options(args.subspan(1),
-                          {"--owner", "--vtoc-tracks", "--recfm", "--lrecl", "--blksize",
-                           "--member", "--space", "--primary", "--secondary", "--directory"},
-                          {"--binary", "--alternates"});
-    if (!options.error().empty()) {
-        return usage_error(options.error());
-    }
-    try {
-        const std::vector<std::string>& words = options.words();
-        if (verb == "init") {
-            return init(words, options);
-        }
-        if (verb == "ls") {
-            return list(words);
-        }
-        if (verb == "put") {
-            return put(words, options);
-        }
-        if (verb == "get") {
-            return get(words, options);
-        }
-        if (verb == "check") {
-            return check(words);
-        }
-        return usage_error("unknown pack command '" + verb + "'");
-    } catch (const std::exception& problem) {
-        std::cerr << "m44 pack " << verb << ": " << problem.what() << "\n";
-        return exit_failure;
-    }
+const Command& pack_command_line() {
+    return command_line;
 }
 
-} // namespace emu::cli
+int pack_command(Args args) {
+    return dispatch(command_line, args);
+}
+
+} // namespace front::cli

@@ -26,7 +26,7 @@
 #include <sstream>
 #include <thread>
 
-namespace emu::cli {
+namespace front::cli {
 
 namespace {
 
@@ -54,7 +54,7 @@ public:
         if (const auto written =
                 front::write_image(path.string(), front::frame_face(face, bezel_pixels));
             !written.ok()) {
-            throw ConfigError("2250 face " + path.string() + ": " + written.error);
+            throw emu::ConfigError("2250 face " + path.string() + ": " + written.error);
         }
         if (m_window != nullptr && !m_closed) {
             m_window->show(*picture.face, front::FunctionKeyboardView{});
@@ -92,7 +92,7 @@ private:
 };
 
 void write_text(const std::filesystem::path& path, const std::string& text) {
-    ReplacingFile file(path.string(), "report");
+    emu::ReplacingFile file(path.string(), "report");
     file.stream() << text;
     file.commit();
 }
@@ -102,34 +102,25 @@ void write_core_map(const std::filesystem::path& path, const anim::CoreSnapshot&
         snapshot, "CORE MAP " + snapshot.when + ": " + std::to_string(snapshot.usage.arrays) +
                       " ARRAYS, " + std::to_string(snapshot.usage.in_use) + " BYTES"));
     if (const auto written = front::write_image(path.string(), image); !written.ok()) {
-        throw ConfigError("core map " + path.string() + ": " + written.error);
+        throw emu::ConfigError("core map " + path.string() + ": " + written.error);
     }
 }
 
-} // namespace
-
-int run_command(Args args) {
+int main_job(Args args) {
     const Options options(args, {"--deck", "--out", "--every", "--storage"},
                           {"--window", "--step", "--skeletons", "--stick", "--no-film"});
-    if (!options.usable("run")) {
-        return exit_usage;
-    }
-    const auto config = installation_config(options, "run");
-    if (!config) {
-        return exit_usage;
-    }
+    options.words(0, "");
+    const emu::InstallationConfig config = installation_config(options);
     anim::MotionJobOptions job;
     if (const auto every = options.value("--every")) {
         const auto n = parse_number(*every);
         if (!n || *n < 1 || *n > 24) {
-            std::cerr << "m44 run: --every " << *every << ": give 1 to 24 (every nth frame)\n";
-            return exit_usage;
+            throw UsageError("--every " + *every + ": give 1 to 24 (every nth frame)");
         }
         job.every_nth = static_cast<int>(*n);
     }
     if (options.flag("--step") && !options.flag("--window")) {
-        std::cerr << "m44 run: --step needs --window\n";
-        return exit_usage;
+        throw UsageError("--step needs --window");
     }
     job.skeletons = options.flag("--skeletons");
     job.stick_figures = options.flag("--stick");
@@ -140,9 +131,9 @@ int run_command(Args args) {
     std::vector<dev::CardImage> deck;
     if (const auto path = options.value("--deck")) {
         deck_name = *path;
-        deck = dev::parse_deck(read_host_file(*path, "card deck"), *path);
+        deck = dev::parse_deck(emu::read_host_file(*path, "card deck"), *path);
     } else {
-        deck = dev::parse_deck(embedded_manwoman_deck(), deck_name);
+        deck = dev::parse_deck(emu::embedded_manwoman_deck(), deck_name);
     }
 
     const std::filesystem::path out = options.value("--out").value_or("m44-out");
@@ -161,17 +152,17 @@ int run_command(Args args) {
     }
 
     std::ostringstream paper;
-    HostBindings host{
+    emu::HostBindings host{
         .printer_paper = &paper, .console_paper = &std::cout, .console_keyboard = nullptr};
-    Installation installation(*config, host);
+    emu::Installation installation(config, host);
     std::cout << installation.describe() << "\n1052 console:\n";
     installation.disk(0).mount(dev::CkdImage::open(pack_path));
-    DatasetServices services(installation);
+    emu::DatasetServices services(installation);
     services.mount(0);
     anim::Libraries libraries(installation, services, 0);
-    const Ticks format_start = installation.supervisor().now();
+    const emu::Ticks format_start = installation.supervisor().now();
     libraries.format();
-    const Ticks format_ns = installation.supervisor().now() - format_start;
+    const emu::Ticks format_ns = installation.supervisor().now() - format_start;
     anim::ArrayArea area(installation.supervisor());
 
     std::unique_ptr<front::DisplayWindow> window;
@@ -226,4 +217,29 @@ int run_command(Args args) {
     return report.load.load ? exit_ok : exit_failure;
 }
 
-} // namespace emu::cli
+constexpr Command command_line{
+    .name = "run",
+    .synopsis = "run [--out DIR] [--deck FILE] [--every N] [--skeletons] [--stick] [--no-film]\n"
+                "    [--window [--step]] [--storage SIZE]",
+    .summary = "the main job: the MAN and WOMAN deck (embedded) loaded through the 2540 onto a\n"
+               "fresh pack, RUN mapped onto WOMAN, both shown frame by frame on the 2250 and\n"
+               "filmed on the 835, the per-frame report and the core map; images in DIR (m44-out)",
+    .run = main_job,
+    .notes = "--deck loads FILE instead of the shipped deck; --every N shows and films every Nth\n"
+             "frame (1 to 24); --skeletons shows the skeletons in the frames too; --stick shows\n"
+             "and films the frames as stick figures (the skeletons alone); --no-film leaves the\n"
+             "835 out; --window plays the frames live on the 2250 at 24 a second, --step waiting\n"
+             "for a key between them. SIZE is 32K, 64K, 128K or 256K (default 256K).",
+};
+
+} // namespace
+
+const Command& run_command_line() {
+    return command_line;
+}
+
+int run_command(Args args) {
+    return dispatch(command_line, args);
+}
+
+} // namespace front::cli
