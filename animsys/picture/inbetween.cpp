@@ -52,6 +52,43 @@ void check_count(int n, std::uint16_t first_frame, const char* what) {
 
 } // namespace
 
+double inbetween_fraction(int i, int n) {
+    return geometry::truncated_short(static_cast<double>(i) / (n + 1));
+}
+
+InbetweenPicture inbetween_at(ArrayArea& area, const CompletedPicture& from,
+                              const CompletedPicture& to, double t, std::string_view name,
+                              std::uint16_t frame) {
+    emu::Supervisor& sup = area.supervisor();
+    InbetweenPicture made{.picture = {.name = std::string(name), .frame = frame, .parts = {}}};
+    try {
+        for (std::size_t k = 0; k < from.parts.size(); ++k) {
+            const UpicArray a(area, from.parts[k].handle);
+            const UpicArray b(area, to.parts[k].handle);
+            UpicArray out = UpicArray::copy(
+                area, a, {.a = std::string(name), .b = from.parts[k].b, .frame = frame});
+            made.picture.parts.push_back({from.parts[k].node_row, from.parts[k].b, out.handle()});
+            sup.charge(geometry::upic_loop_profile(geometry::PointLoop::interpolate_in_place,
+                                                   out.rows_used(), out.hinges_allowed(),
+                                                   out.hinges_used()));
+            for (const int r : upic_ops::rows_in_use(out)) {
+                const UpicPoint pa = a.point(r);
+                const UpicPoint pb = b.point(r);
+                out.set_point(r,
+                              {.x = pa.x + t * (pb.x - pa.x),
+                               .y = pa.y + t * (pb.y - pa.y),
+                               .intensity = pa.intensity},
+                              emu::HfpRounding::truncate);
+                ++made.points;
+            }
+        }
+    } catch (...) {
+        free_picture(area, made.picture);
+        throw;
+    }
+    return made;
+}
+
 std::vector<CompletedPicture> inbetween_points(ArrayArea& area, const CompletedPicture& from,
                                                const CompletedPicture& to, int n,
                                                std::string_view name, std::uint16_t first_frame) {
@@ -69,35 +106,13 @@ std::vector<CompletedPicture> inbetween_points(ArrayArea& area, const CompletedP
             }
         }
     }
-    emu::Supervisor& sup = area.supervisor();
     std::vector<CompletedPicture> pictures;
     try {
         for (int i = 1; i <= n; ++i) {
-            // T = FLOAT(I) / FLOAT(N + 1), a REAL*4 result.
-            const double t = geometry::truncated_short(static_cast<double>(i) / (n + 1));
-            CompletedPicture pic{.name = c6_text(c6_name(name)),
-                                 .frame = static_cast<std::uint16_t>(first_frame + i - 1),
-                                 .parts = {}};
-            for (std::size_t k = 0; k < from.parts.size(); ++k) {
-                const UpicArray a(area, from.parts[k].handle);
-                const UpicArray b(area, to.parts[k].handle);
-                UpicArray out = UpicArray::copy(
-                    area, a, {.a = std::string(name), .b = from.parts[k].b, .frame = pic.frame});
-                pic.parts.push_back({from.parts[k].node_row, from.parts[k].b, out.handle()});
-                sup.charge(geometry::upic_loop_profile(geometry::PointLoop::interpolate_in_place,
-                                                       out.rows_used(), out.hinges_allowed(),
-                                                       out.hinges_used()));
-                for (const int r : upic_ops::rows_in_use(out)) {
-                    const UpicPoint pa = a.point(r);
-                    const UpicPoint pb = b.point(r);
-                    out.set_point(r,
-                                  {.x = pa.x + t * (pb.x - pa.x),
-                                   .y = pa.y + t * (pb.y - pa.y),
-                                   .intensity = pa.intensity},
-                                  emu::HfpRounding::truncate);
-                }
-            }
-            pictures.push_back(std::move(pic));
+            InbetweenPicture made = inbetween_at(area, from, to, inbetween_fraction(i, n), name,
+                                                 static_cast<std::uint16_t>(first_frame + i - 1));
+            made.picture.name = c6_text(c6_name(name));
+            pictures.push_back(std::move(made.picture));
         }
     } catch (...) {
         for (const CompletedPicture& p : pictures) {
@@ -123,7 +138,7 @@ std::vector<CompletedPicture> inbetween_angles(ArrayArea& area, const SpicArray&
     std::vector<CompletedPicture> pictures;
     try {
         for (int i = 1; i <= n; ++i) {
-            const double t = geometry::truncated_short(static_cast<double>(i) / (n + 1));
+            const double t = inbetween_fraction(i, n);
             const auto frame = static_cast<std::uint16_t>(first_frame + i - 1);
             pictures.push_back(compute_pose(area, spic, table, interpolate(a, b, t), name, frame,
                                             "columns " + std::to_string(key_from) + "-" +

@@ -16,6 +16,22 @@
 
 namespace anim {
 
+// T = FLOAT(I) / FLOAT(N + 1), a REAL*4 result: the place of in-between i of n.
+double inbetween_fraction(int i, int n);
+
+// One in-between at t, the point loop both inbetween_points and the sequence interpreter use:
+// each part a copy of the part of `from` in the same place (named A = name, FRAME = frame), its
+// points in use moved to pa + t (pb - pa) truncated, I from `from`, the loop charged as
+// geometry_cost.cpp's interpolate_in_place. The structure is the caller's to check; a failure
+// frees the parts already made.
+struct InbetweenPicture {
+    CompletedPicture picture;
+    int points = 0; // rows moved
+};
+InbetweenPicture inbetween_at(ArrayArea& area, const CompletedPicture& from,
+                              const CompletedPicture& to, double t, std::string_view name,
+                              std::uint16_t frame);
+
 // n pictures between `from` and `to` (two completed pictures of the same structure: the same
 // parts, B names and row counts), picture i at t = i / (n + 1), every point p = pa + t (pb - pa)
 // truncated, I taken from `from`. Named name, FRAME = first_frame + i - 1. Everything is checked

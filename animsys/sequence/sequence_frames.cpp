@@ -6,7 +6,6 @@
 // sequence_frames_structural.cpp.
 #include "animsys/sequence/sequence_frames.h"
 
-#include "animsys/picture/geometry_cost.h"
 #include "animsys/picture/inbetween.h"
 #include "animsys/picture/spic_ops.h"
 #include "animsys/picture/upic_ops.h"
@@ -637,46 +636,15 @@ Built State::inbetween(const Built& from, const Built& to, double t, const std::
     // The thesis's way (R-A5): every point on the line between the two completed pictures, as
     // inbetween_points makes it (same structure required; checked there on a probe of 0).
     (void)inbetween_points(area, from.picture, to.picture, 0, name, frame);
+    InbetweenPicture made = inbetween_at(area, from.picture, to.picture, t, name, frame);
     Built b;
-    b.picture = {.name = name, .frame = frame, .parts = {}};
+    b.picture = std::move(made.picture);
     b.tree = from.tree;
-    emu::Supervisor& sup = area.supervisor();
-    try {
-        for (std::size_t k = 0; k < from.picture.parts.size(); ++k) {
-            const UpicArray pa(area, from.picture.parts[k].handle);
-            const UpicArray pb(area, to.picture.parts[k].handle);
-            UpicArray out = UpicArray::copy(
-                area, pa, {.a = name, .b = from.picture.parts[k].b, .frame = frame});
-            b.picture.parts.push_back(
-                {from.picture.parts[k].node_row, from.picture.parts[k].b, out.handle()});
-            sup.charge(geometry::upic_loop_profile(geometry::PointLoop::interpolate_in_place,
-                                                   out.rows_used(), out.hinges_allowed(),
-                                                   out.hinges_used()));
-            for (const int r : upic_ops::rows_in_use(out)) {
-                const UpicPoint p = pa.point(r);
-                const UpicPoint q = pb.point(r);
-                out.set_point(r,
-                              {.x = p.x + t * (q.x - p.x),
-                               .y = p.y + t * (q.y - p.y),
-                               .intensity = p.intensity},
-                              emu::HfpRounding::truncate);
-                ++b.points;
-            }
-        }
-    } catch (...) {
-        b.tree.reset();
-        release(b);
-        throw;
-    }
+    b.points = made.points;
     return b;
 }
 
 namespace {
-
-// T = FLOAT(R) / FLOAT(N + 1), a REAL*4 result, as inbetween.cpp computes it.
-double fraction(int r, int n) {
-    return geometry::truncated_short(static_cast<double>(r) / (n + 1));
-}
 
 // A tree owned by `from` passes to the in-between made from it.
 void hand_tree(Built& from, Built& made) {
@@ -700,7 +668,7 @@ Built State::build(std::size_t n, int k, const std::string& name, std::uint16_t 
         const Built* ka = kept(n, a);
         const Built* kb = kept(n, b);
         if (ka != nullptr && kb != nullptr && !ka->own_tree && !kb->own_tree) {
-            Built made = inbetween(*ka, *kb, fraction(r, of), name, frame);
+            Built made = inbetween(*ka, *kb, inbetween_fraction(r, of), name, frame);
             made.ignored = ka->ignored;
             made.how = how;
             return made;
@@ -711,7 +679,7 @@ Built State::build(std::size_t n, int k, const std::string& name, std::uint16_t 
         Built fb;
         try {
             fb = make(b, temp_name(), std::uint16_t{1});
-            Built made = inbetween(fa, fb, fraction(r, of), name, frame);
+            Built made = inbetween(fa, fb, inbetween_fraction(r, of), name, frame);
             hand_tree(fa, made);
             made.ignored = fa.ignored;
             made.how = how;
@@ -771,8 +739,9 @@ Built State::build(std::size_t n, int k, const std::string& name, std::uint16_t 
         // The other way of R-A5: the angle columns interpolated, the picture computed again.
         const SpicArray spic(area, *node.spic);
         const AngleTable table(area, *node.table);
-        const PoseValues v = interpolate(column_values(area, table, p.a),
-                                         column_values(area, table, p.b), fraction(p.r, p.n));
+        const PoseValues v =
+            interpolate(column_values(area, table, p.a), column_values(area, table, p.b),
+                        inbetween_fraction(p.r, p.n));
         FrameResult r = compute_pose(area, spic, table, v, name, frame,
                                      "columns " + std::to_string(p.a) + "-" + std::to_string(p.b));
         return Built{.picture = std::move(r.picture),
