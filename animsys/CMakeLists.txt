@@ -28,6 +28,9 @@ add_library(m44_animsys STATIC
   sequence/motion_mapping.cpp
   sequence/sequence_frames.cpp
   sequence/sequence_frames_structural.cpp
+  sequence/sequence_kinds_primary.cpp
+  sequence/sequence_kinds_secondary.cpp
+  sequence/sequence_kinds_structural.cpp
   sequence/measure.cpp
   sequence/convert.cpp
   batch/deck.cpp

@@ -10,6 +10,7 @@
 
 #include "animsys/core/frame_set.h"
 #include "animsys/sequence/sequence_frames_internal.h"
+#include "animsys/sequence/sequence_kinds.h"
 #include "emulator/core/error.h"
 
 #include <algorithm>
@@ -22,11 +23,6 @@ namespace {
 std::string trimmed(const std::string& s) {
     const std::size_t end = s.find_last_not_of(' ');
     return end == std::string::npos ? std::string() : s.substr(0, end + 1);
-}
-
-bool is_primary(SequenceCode c) {
-    return c == SequenceCode::SA || c == SequenceCode::SL || c == SequenceCode::SM ||
-           c == SequenceCode::SPSS || c == SequenceCode::SPSB;
 }
 
 std::vector<Bytes> rows_of(const SequenceEntry& e) {
@@ -199,21 +195,7 @@ std::string base_spic_of(const seq::State& s, Libraries& libraries) {
     std::string base;
     for (const std::size_t r : s.nodes[0]->roots) {
         const SequenceEntry e = s.entry(*s.nodes[r]);
-        std::string spic;
-        switch (e.code) {
-        case SequenceCode::SPST:
-            spic = e.name_at(1);
-            break;
-        case SequenceCode::SPSB:
-        case SequenceCode::SPSS:
-            spic = e.name_at(2);
-            break;
-        case SequenceCode::SM:
-            spic = e.pic_at(1).b.empty() ? e.pic_at(1).a : "";
-            break;
-        default:
-            break;
-        }
+        const std::string spic = seq::kind_of(e.code).root_spic(e);
         if (spic.empty() || (!base.empty() && spic != base)) {
             return "";
         }
@@ -227,49 +209,10 @@ std::string base_spic_of(const seq::State& s, Libraries& libraries) {
 // where ANIM.XREF shows the entry among the dependants.
 std::vector<ItemRef> held_references(Libraries& libraries, const SequenceEntry& e,
                                      const ItemRef& self) {
-    std::vector<ItemRef> candidates;
-    auto seq_at = [&](int slot) { candidates.push_back({IndexId::seq, e.name_at(slot), ""}); };
-    auto pic_at = [&](int slot) {
-        const PicName p = e.pic_at(slot);
-        if (!p.b.empty()) {
-            candidates.push_back({IndexId::upic, p.a, p.b});
-            return;
-        }
-        candidates.push_back({IndexId::spic, p.a, ""});
-        for (const IndexRow& r : libraries.list(IndexId::seqfs)) {
-            if (r.name == p.a) {
-                candidates.push_back({IndexId::seqfs, r.name, r.name2});
-            }
-        }
-    };
-    switch (e.code) {
-    case SequenceCode::SPST:
-        candidates.push_back({IndexId::spic, e.name_at(1), ""});
-        candidates.push_back({IndexId::angt, e.name_at(2), ""});
-        break;
-    case SequenceCode::SSS:
-    case SequenceCode::SSDP:
-        seq_at(1);
-        break;
-    case SequenceCode::CSN:
-    case SequenceCode::CSC:
-    case SequenceCode::CSV:
-        for (int i = 1; i <= e.p; ++i) {
-            seq_at(i);
-        }
-        break;
-    case SequenceCode::SSAP:
-    case SequenceCode::SSRP:
-        seq_at(1);
-        pic_at(3);
-        break;
-    default: // SSRS, SSAS
-        seq_at(1);
-        seq_at(3);
-        break;
-    }
+    seq::SlotItems candidates{.libraries = libraries, .entry = e};
+    seq::kind_of(e.code).slot_items(candidates);
     std::vector<ItemRef> held;
-    for (const ItemRef& c : candidates) {
+    for (const ItemRef& c : candidates.items) {
         const std::vector<ItemRef> d = libraries.dependants(c);
         if (std::find(d.begin(), d.end(), self) != d.end() &&
             std::find(held.begin(), held.end(), c) == held.end()) {
@@ -280,6 +223,20 @@ std::vector<ItemRef> held_references(Libraries& libraries, const SequenceEntry& 
 }
 
 } // namespace
+
+void seq::SlotItems::picture(int slot) {
+    const PicName p = entry.pic_at(slot);
+    if (!p.b.empty()) {
+        item({IndexId::upic, p.a, p.b});
+        return;
+    }
+    item({IndexId::spic, p.a, ""});
+    for (const IndexRow& r : libraries.list(IndexId::seqfs)) {
+        if (r.name == p.a) {
+            item({IndexId::seqfs, r.name, r.name2});
+        }
+    }
+}
 
 std::string Conversion::text() const {
     const std::string library = structured ? "ANIM.SPIC.LIB" : "ANIM.UPIC.LIB";
@@ -305,36 +262,26 @@ std::string Conversion::text() const {
     return t;
 }
 
-Conversion convert_to_primary(ArrayArea& area, Libraries& libraries, std::string_view sequence,
-                              std::string_view frame_set, InbetweenMethod method) {
-    emu::Supervisor& sup = area.supervisor();
-    const emu::Ticks t0 = sup.now();
-    const emu::Ticks cpu0 = sup.cpu().total_ns();
-    Conversion c;
-    c.sequence = std::string(sequence);
-    c.frame_set = frame_set.empty() ? c.sequence : std::string(frame_set);
-    const std::string who = "CONVERT SEQUENCE " + c.sequence;
+namespace {
+
+// Checks first: the names, the entry and its code, the frame set's name. Returns the entry.
+SequenceEntry checked_entry(Libraries& libraries, Conversion& c, const std::string& who) {
     try {
         (void)c6_name(c.sequence);
         (void)c6_name(c.frame_set);
     } catch (const ArrayError& e) {
         refuse(who, "", e.what());
     }
-
-    // Checks first: the entry, its code, the frame set's name.
     if (!libraries.find(IndexId::seq, c.sequence)) {
         refuse(who, "", "SEQUENCE " + c.sequence + " IS NOT IN THE LIBRARY");
     }
-    SequenceEntry old;
-    {
-        std::vector<std::uint8_t> bytes;
-        for (const Bytes& r : libraries.fetch_sequence(c.sequence)) {
-            bytes.insert(bytes.end(), r.begin(), r.end());
-        }
-        old = decode(bytes);
-        c.from = old.code;
+    std::vector<std::uint8_t> bytes;
+    for (const Bytes& r : libraries.fetch_sequence(c.sequence)) {
+        bytes.insert(bytes.end(), r.begin(), r.end());
     }
-    if (is_primary(c.from)) {
+    const SequenceEntry old = decode(bytes);
+    c.from = old.code;
+    if (seq::kind_of(c.from).convert == seq::ConvertAs::refused) {
         refuse(who, "",
                "SEQUENCE " + c.sequence + " IS " + std::string(sequence_mnemonic(c.from)) +
                    ", ALREADY A PRIMARY SEQUENCE");
@@ -353,101 +300,104 @@ Conversion convert_to_primary(ArrayArea& area, Libraries& libraries, std::string
             refuse(who, "", taken + "ANIM.SEQFS.INDX ROW " + std::to_string(r.row));
         }
     }
+    return old;
+}
 
-    // Every frame into core (R-Q1's "potential pictures" made actual), the interpreter's way.
-    Bytes item;
-    SequenceEntry made;
-    {
-        seq::State state(area, libraries, method);
-        std::vector<std::string> chain;
+// SPSB: the key frames, from which its in-betweens are made (R-A5), because the interpreter
+// requires an SPSB's frame set and table to agree (l. 3035-3041).
+void keep_key_frames(ArrayArea& area, const seq::Node& top, const std::string& name, Kept& kept,
+                     std::string& where) {
+    const SpicArray spic(area, *top.spic);
+    const AngleTable table(area, *top.table);
+    for (int key = 1; key <= table.key_frames_used(); ++key) {
+        where = "KEY FRAME " + std::to_string(key);
+        FrameResult r =
+            compute_pose(area, spic, table, column_values(area, table, key), name,
+                         static_cast<std::uint16_t>(key), "column " + std::to_string(key));
+        kept.frames.push_back(std::move(r.picture));
+        kept.tree_of.push_back(tree_index(kept, spic));
+    }
+}
+
+// Every frame, as the interpreter makes it; all structured or all unstructured.
+void keep_frames(seq::State& state, const std::string& name, Kept& kept, std::string& where) {
+    ArrayArea& area = state.area;
+    for (int k = 1; k <= state.nodes[0]->count; ++k) {
+        where = "FRAME " + std::to_string(k);
+        seq::Built b = state.build(0, k, name, static_cast<std::uint16_t>(k));
+        kept.frames.push_back(std::move(b.picture));
+        b.picture.parts.clear(); // kept's now
+        int t = -1;
         try {
-            (void)state.resolve(c.sequence, chain, nullptr);
-        } catch (const ArrayError& e) {
-            refuse(who, "", e.what());
-        } catch (const emu::InputError& e) {
-            refuse(who, "", e.what());
-        }
-        const seq::Node& top = *state.nodes[0];
-        const std::string& name = c.frame_set;
-        const std::uint32_t in_use = area.usage().in_use;
-        Kept kept(area);
-        std::string where;
-        try {
-            if (c.from == SequenceCode::SPST) {
-                // SPSB: the key frames, from which its in-betweens are made (R-A5), because the
-                // interpreter requires an SPSB's frame set and table to agree (l. 3035-3041).
-                const SpicArray spic(area, *top.spic);
-                const AngleTable table(area, *top.table);
-                for (int key = 1; key <= table.key_frames_used(); ++key) {
-                    where = "KEY FRAME " + std::to_string(key);
-                    FrameResult r = compute_pose(area, spic, table, column_values(area, table, key),
-                                                 name, static_cast<std::uint16_t>(key),
-                                                 "column " + std::to_string(key));
-                    kept.frames.push_back(std::move(r.picture));
-                    kept.tree_of.push_back(tree_index(kept, spic));
-                }
-            } else {
-                for (int k = 1; k <= top.count; ++k) {
-                    where = "FRAME " + std::to_string(k);
-                    seq::Built b = state.build(0, k, name, static_cast<std::uint16_t>(k));
-                    kept.frames.push_back(std::move(b.picture));
-                    b.picture.parts.clear(); // kept's now
-                    int t = -1;
-                    try {
-                        if (b.tree) {
-                            t = tree_index(kept, SpicArray(area, *b.tree));
-                        }
-                    } catch (...) {
-                        state.release(b);
-                        throw;
-                    }
-                    state.release(b); // its own tree, if it has one
-                    kept.tree_of.push_back(t);
-                    if ((t >= 0) != (kept.tree_of.front() >= 0)) {
-                        throw emu::InputError(
-                            "ITS FRAMES MIX STRUCTURED AND UNSTRUCTURED PICTURES (FRAME 1 IS " +
-                            std::string(kept.tree_of.front() >= 0 ? "" : "UN") +
-                            "STRUCTURED); A FRAME SET HOLDS ONE KIND");
-                    }
-                }
+            if (b.tree) {
+                t = tree_index(kept, SpicArray(area, *b.tree));
             }
-            where.clear();
-            c.core_peak = area.usage().in_use - in_use;
-            c.structured = kept.tree_of.front() >= 0;
-            c.frames = static_cast<int>(kept.frames.size());
-            item = assemble(kept, c.structured, c.own_trees);
-            FrameSetDirectory::check_item(name, item);
-        } catch (const CoreFullError& e) {
-            refuse(who, where, std::string("CORE FULL (") + e.what() + ")");
-        } catch (const ArrayError& e) {
-            refuse(who, where, e.what());
-        } catch (const emu::InputError& e) {
-            refuse(who, where, e.what());
+        } catch (...) {
+            state.release(b);
+            throw;
         }
-        c.compute_cpu_ns = sup.cpu().total_ns() - cpu0;
-        c.base_spic = base_spic_of(state, libraries);
-        if (c.from == SequenceCode::SPST) {
-            c.to = SequenceCode::SPSB;
-            c.base_spic = old.name_at(1);
-            made = SequenceEntry::spsb(c.sequence, name, old.name_at(1), old.name_at(2), old.p);
-            c.sequence_frames = top.count;
-        } else if (c.structured) {
-            c.to = SequenceCode::SPSS;
-            made = SequenceEntry::spss(c.sequence, name, c.base_spic, 0);
-            c.sequence_frames = c.frames;
-        } else {
-            c.to = SequenceCode::SA;
-            c.base_spic.clear();
-            made = SequenceEntry::sa(c.sequence, name, 0);
-            c.sequence_frames = c.frames;
+        state.release(b); // its own tree, if it has one
+        kept.tree_of.push_back(t);
+        if ((t >= 0) != (kept.tree_of.front() >= 0)) {
+            throw emu::InputError(
+                "ITS FRAMES MIX STRUCTURED AND UNSTRUCTURED PICTURES (FRAME 1 IS " +
+                std::string(kept.tree_of.front() >= 0 ? "" : "UN") +
+                "STRUCTURED); A FRAME SET HOLDS ONE KIND");
         }
-        c.item_bytes = static_cast<std::uint32_t>(item.size());
-    } // the kept frames and what the interpreter read are freed here: core as it was
-    const std::vector<Bytes> rows = rows_of(made);
-    const ItemRef self{IndexId::seq, c.sequence, ""};
-    const std::vector<ItemRef> held = held_references(libraries, old, self);
+    }
+}
 
-    // The library: the item, its SEQFS row, then the entry, then the references.
+// The item of the frames, every frame computed and kept in core (in `kept`, which the caller
+// frees after the CPU time is taken) until it is assembled.
+Bytes frames_item(seq::State& state, Conversion& c, Kept& kept, const std::string& who) {
+    ArrayArea& area = state.area;
+    const std::string& name = c.frame_set;
+    const std::uint32_t in_use = area.usage().in_use;
+    std::string where;
+    try {
+        if (seq::kind_of(c.from).convert == seq::ConvertAs::key_frames) {
+            keep_key_frames(area, *state.nodes[0], name, kept, where);
+        } else {
+            keep_frames(state, name, kept, where);
+        }
+        where.clear();
+        c.core_peak = area.usage().in_use - in_use;
+        c.structured = kept.tree_of.front() >= 0;
+        c.frames = static_cast<int>(kept.frames.size());
+        Bytes item = assemble(kept, c.structured, c.own_trees);
+        FrameSetDirectory::check_item(name, item);
+        return item;
+    } catch (const CoreFullError& e) {
+        refuse(who, where, std::string("CORE FULL (") + e.what() + ")");
+    } catch (const ArrayError& e) {
+        refuse(who, where, e.what());
+    } catch (const emu::InputError& e) {
+        refuse(who, where, e.what());
+    }
+}
+
+// The rewritten entry: SPSB of an SPST's key frames, else SPSS or SA of the frame set, IF 0.
+SequenceEntry rewritten(Conversion& c, const SequenceEntry& old, const seq::Node& top) {
+    const std::string& name = c.frame_set;
+    if (seq::kind_of(c.from).convert == seq::ConvertAs::key_frames) {
+        c.to = SequenceCode::SPSB;
+        c.base_spic = old.name_at(1);
+        c.sequence_frames = top.count;
+        return SequenceEntry::spsb(c.sequence, name, old.name_at(1), old.name_at(2), old.p);
+    }
+    c.sequence_frames = c.frames;
+    if (c.structured) {
+        c.to = SequenceCode::SPSS;
+        return SequenceEntry::spss(c.sequence, name, c.base_spic, 0);
+    }
+    c.to = SequenceCode::SA;
+    c.base_spic.clear();
+    return SequenceEntry::sa(c.sequence, name, 0);
+}
+
+// The library: the item, its SEQFS row, then the entry; a failure takes the item back.
+void file_conversion(Libraries& libraries, Conversion& c, const Bytes& item,
+                     const std::vector<Bytes>& rows) {
     const IndexId picture = c.structured ? IndexId::spic : IndexId::upic;
     const ItemRef fs{IndexId::seqfs, c.frame_set, c.base_spic};
     std::array<std::uint8_t, 8> specific{};
@@ -484,7 +434,13 @@ Conversion convert_to_primary(ArrayArea& area, Libraries& libraries, std::string
         }
         throw;
     }
-    std::vector<ItemRef> wanted{fs};
+}
+
+// The new entry's references raised, the old one's it no longer has let go.
+void move_references(Libraries& libraries, Conversion& c, const SequenceEntry& made,
+                     const std::vector<ItemRef>& held) {
+    const ItemRef self{IndexId::seq, c.sequence, ""};
+    std::vector<ItemRef> wanted{{IndexId::seqfs, c.frame_set, c.base_spic}};
     if (c.to == SequenceCode::SPSB) {
         wanted.push_back({IndexId::spic, made.name_at(2), ""});
         wanted.push_back({IndexId::angt, made.name_at(3), ""});
@@ -503,6 +459,46 @@ Conversion convert_to_primary(ArrayArea& area, Libraries& libraries, std::string
             c.dropped.push_back(r);
         }
     }
+}
+
+} // namespace
+
+Conversion convert_to_primary(ArrayArea& area, Libraries& libraries, std::string_view sequence,
+                              std::string_view frame_set, InbetweenMethod method) {
+    emu::Supervisor& sup = area.supervisor();
+    const emu::Ticks t0 = sup.now();
+    const emu::Ticks cpu0 = sup.cpu().total_ns();
+    Conversion c;
+    c.sequence = std::string(sequence);
+    c.frame_set = frame_set.empty() ? c.sequence : std::string(frame_set);
+    const std::string who = "CONVERT SEQUENCE " + c.sequence;
+    const SequenceEntry old = checked_entry(libraries, c, who);
+
+    // Every frame into core (R-Q1's "potential pictures" made actual), the interpreter's way.
+    Bytes item;
+    SequenceEntry made;
+    {
+        seq::State state(area, libraries, method);
+        std::vector<std::string> chain;
+        try {
+            (void)state.resolve(c.sequence, chain, nullptr);
+        } catch (const ArrayError& e) {
+            refuse(who, "", e.what());
+        } catch (const emu::InputError& e) {
+            refuse(who, "", e.what());
+        }
+        Kept kept(area);
+        item = frames_item(state, c, kept, who);
+        c.compute_cpu_ns = sup.cpu().total_ns() - cpu0;
+        c.base_spic = base_spic_of(state, libraries);
+        made = rewritten(c, old, *state.nodes[0]);
+        c.item_bytes = static_cast<std::uint32_t>(item.size());
+    } // the kept frames and what the interpreter read are freed here: core as it was
+    const std::vector<Bytes> rows = rows_of(made);
+    const std::vector<ItemRef> held =
+        held_references(libraries, old, ItemRef{IndexId::seq, c.sequence, ""});
+    file_conversion(libraries, c, item, rows);
+    move_references(libraries, c, made, held);
     c.cpu_ns = sup.cpu().total_ns() - cpu0;
     c.elapsed_ns = sup.now() - t0;
     return c;

@@ -10,6 +10,7 @@
 #include "animsys/picture/spic_ops.h"
 #include "animsys/picture/upic_ops.h"
 #include "animsys/sequence/sequence_frames_internal.h"
+#include "animsys/sequence/sequence_kinds.h"
 #include "emulator/core/error.h"
 
 #include <algorithm>
@@ -37,7 +38,8 @@ std::string joined(const std::vector<std::string>& chain, const std::string& las
     return text + last;
 }
 
-// An array of this kind and name already in core (read by the caller or another sequence).
+} // namespace
+
 std::optional<ArrayHandle> in_core(ArrayArea& area, ArrayKind kind, const std::string& name) {
     for (const BlockInfo& b : area.blocks()) {
         if (b.kind == kind && b.name == name) {
@@ -50,42 +52,6 @@ std::optional<ArrayHandle> in_core(ArrayArea& area, ArrayKind kind, const std::s
 bool upic_node(SpicRowKind kind) {
     return kind == SpicRowKind::upic || kind == SpicRowKind::frame_set;
 }
-
-// CSC (l. 3112-3130): the same basic tree and node names; the extremities may differ. Every
-// node the two trees share has the same father; a node in one tree only is an end node.
-std::string tree_difference(const SpicArray& a, const SpicArray& b) {
-    auto father_of = [](const SpicArray& s) {
-        std::map<std::string, std::pair<std::string, bool>> out; // B -> (father's B, has sons)
-        for (const SpicNode& n : s.nodes()) {
-            out[n.name] = {n.father == 0 ? "" : s.node(n.father).name, n.son != 0};
-        }
-        return out;
-    };
-    const auto fa = father_of(a);
-    const auto fb = father_of(b);
-    if (a.node(SpicArray::principal_row).name != b.node(SpicArray::principal_row).name) {
-        return "THE PRINCIPAL NODES DIFFER";
-    }
-    for (const auto& [name, f] : fa) {
-        const auto other = fb.find(name);
-        if (other == fb.end()) {
-            if (f.second) {
-                return "NODE " + name + " (NOT AN END NODE) IS MISSING FROM " + b.name();
-            }
-        } else if (other->second.first != f.first) {
-            return "NODE " + name + " HAS FATHER " + f.first + " IN " + a.name() + " BUT " +
-                   other->second.first + " IN " + b.name();
-        }
-    }
-    for (const auto& [name, f] : fb) {
-        if (fa.find(name) == fa.end() && f.second) {
-            return "NODE " + name + " (NOT AN END NODE) IS MISSING FROM " + a.name();
-        }
-    }
-    return "";
-}
-
-} // namespace
 
 State::~State() {
     for (Cached& c : sources_kept) {
@@ -283,22 +249,14 @@ void State::inherit_roots(Node& node, const Node& sub) {
     node.unstructured_roots = node.unstructured_roots || sub.unstructured_roots;
 }
 
-std::size_t State::resolve(const std::string& name, std::vector<std::string>& chain,
-                           const Node* referrer) {
-    const std::string by = referrer ? referrer->where() + ": " : "";
-    if (std::find(chain.begin(), chain.end(), name) != chain.end()) {
-        throw emu::InputError(by + "THE CHAIN " + joined(chain, name) + " LOOPS");
-    }
-    for (std::size_t i = 0; i < nodes.size(); ++i) {
-        if (nodes[i]->name == name) {
-            return i;
-        }
-    }
+// The entry read from SEQ.LIB into the in-core table (R-Q2) and its node made.
+std::size_t State::read_node(const std::string& name, const std::string& by,
+                             const std::vector<std::string>& chain, bool referred) {
     const auto row = libraries.find(IndexId::seq, name);
     if (!row) {
         throw emu::InputError(
             by + "SEQUENCE " + name + " IS NOT IN THE LIBRARY" +
-            (referrer ? "; THE CHAIN " + joined(chain, name) + " DOES NOT END IN A PRIMARY SEQUENCE"
+            (referred ? "; THE CHAIN " + joined(chain, name) + " DOES NOT END IN A PRIMARY SEQUENCE"
                       : ""));
     }
     std::vector<std::uint8_t> bytes;
@@ -314,194 +272,100 @@ std::size_t State::resolve(const std::string& name, std::vector<std::string>& ch
     auto made = std::make_unique<Node>();
     made->name = name;
     made->row = row->addr;
-    const std::size_t at = nodes.size();
     nodes.push_back(std::move(made));
-    Node& node = *nodes[at];
-    const std::string who = node.where();
-    const SequenceEntry e = entry(node);
+    return nodes.size() - 1;
+}
+
+std::size_t State::resolve(const std::string& name, std::vector<std::string>& chain,
+                           const Node* referrer) {
+    const std::string by = referrer ? referrer->where() + ": " : "";
+    if (std::find(chain.begin(), chain.end(), name) != chain.end()) {
+        throw emu::InputError(by + "THE CHAIN " + joined(chain, name) + " LOOPS");
+    }
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        if (nodes[i]->name == name) {
+            return i;
+        }
+    }
+    const std::size_t at = read_node(name, by, chain, referrer != nullptr);
+    const SequenceEntry e = entry(*nodes[at]);
     chain.push_back(name);
-    auto root_of = [&](bool structured, std::optional<ArrayHandle> basis) {
-        node.roots = {at};
-        node.structured_roots = structured;
-        node.unstructured_roots = !structured;
-        node.basis = basis;
-    };
-    auto need_frame_set = [&](int slot, bool structured) {
-        const std::size_t f = frame_set(e.name_at(slot), who + ", SLOT S" + std::to_string(slot));
-        if (frame_sets[f].structured != structured) {
-            throw emu::InputError(who + ": FRAME SET " + e.name_at(slot) + " IS " +
-                                  (structured ? "UNSTRUCTURED" : "STRUCTURED") + "; A" +
-                                  (e.code == SequenceCode::SA ? "N " : " ") +
-                                  std::string(sequence_mnemonic(e.code)) + " NAMES A SET OF " +
-                                  (structured ? "STRUCTURED" : "UNSTRUCTURED") + " PICTURES");
-        }
-        node.frame_set = f;
-        return frame_sets[f].frames;
-    };
-    auto need_table = [&](int spic_slot, int table_slot) {
-        SpicArray spic = spic_with_upics(e.name_at(spic_slot), who);
-        const std::string t = e.name_at(table_slot);
-        std::optional<ArrayHandle> h;
-        if (const auto it = tables.find(t); it != tables.end()) {
-            h = it->second;
-        } else if ((h = in_core(area, ArrayKind::angle_table, t))) {
-            tables[t] = *h;
-        } else {
-            if (!libraries.find(IndexId::angt, t)) {
-                throw emu::InputError(who + ": ANGLE TABLE " + t + " IS NOT IN THE LIBRARY");
-            }
-            h = AngleTable::load(area, t, libraries.fetch(IndexId::angt, t)).handle();
-            owned.push_back(*h);
-            tables[t] = *h;
-        }
-        const AngleTable table(area, *h);
-        if (table.key_frames_used() == 0) {
-            throw emu::InputError(who + ": ANGLE TABLE " + t + " HAS NO KEY FRAMES");
-        }
-        // R-A6: rows naming nothing are ignored (and reported with each frame); a table whose
-        // segment rows all name nothing in the SPIC is refused.
-        int segments = 0;
-        int matched = 0;
-        for (int r = 1; r <= table.rows_used(); ++r) {
-            if (table.row_kind(r) == AngleRowKind::segment) {
-                ++segments;
-                const auto n = spic.find(table.name(r));
-                matched += n && upic_node(n->kind) ? 1 : 0;
-            }
-        }
-        if (segments > 0 && matched == 0) {
-            throw emu::InputError(who + ": NO ROW OF ANGLE TABLE " + t +
-                                  " NAMES A SUB-PICTURE OF SPIC " + spic.name());
-        }
-        node.spic = spic.handle();
-        node.table = *h;
-        return static_cast<int>(table.key_frames_used());
-    };
-    switch (e.code) {
-    case SequenceCode::SA:
-        node.sources = need_frame_set(1, false);
-        node.count = frames_with(node.sources, e.p);
-        root_of(false, std::nullopt);
-        break;
-    case SequenceCode::SPSS:
-        node.sources = need_frame_set(1, true);
-        node.count = frames_with(node.sources, e.p);
-        root_of(true, frame_sets[*node.frame_set].tree);
-        break;
-    case SequenceCode::SPST:
-        node.sources = need_table(1, 2);
-        node.count = frames_with(node.sources, e.p);
-        root_of(true, node.spic);
-        break;
-    case SequenceCode::SPSB: {
-        const int nf = need_frame_set(1, true);
-        node.sources = need_table(2, 3);
-        if (nf != node.sources) {
-            // l. 3035-3041: the two forms are not meant to differ.
-            throw emu::InputError(who + ": FRAME SET " + e.name_at(1) + " HAS " +
-                                  std::to_string(nf) + " FRAMES BUT ANGLE TABLE " + e.name_at(3) +
-                                  " " + std::to_string(node.sources) +
-                                  " KEY FRAMES; AN SPSB'S TWO FORMS MUST AGREE");
-        }
-        node.count = frames_with(node.sources, e.p);
-        root_of(true, node.spic);
-        break;
-    }
-    case SequenceCode::SL: {
-        const PicName x = e.pic_at(1);
-        const PicName y = e.pic_at(3);
-        node.upic_x = upic(x, who + ", UPICX").handle();
-        int tail = 1;
-        bool y_set = false;
-        if (y.b.empty()) {
-            for (const IndexRow& r : libraries.list(IndexId::seqfs)) {
-                y_set = y_set || r.name == y.a;
-            }
-        }
-        if (y_set) {
-            tail = need_frame_set(3, false); // fig 3.13: UPICY[1], then UPICY[2..]
-        } else {
-            node.upic_y = upic(y, who + ", UPICY").handle();
-        }
-        node.sources = tail;
-        node.count = 1 + (e.p & 0xFF) + tail;
-        root_of(false, std::nullopt);
-        break;
-    }
-    case SequenceCode::SM: {
-        node.pic = e.pic_at(1);
-        node.count = 1;
-        if (node.pic.b.empty()) {
-            node.pic_spic = spic_with_upics(node.pic.a, who).handle();
-            root_of(true, node.pic_spic);
-        } else {
-            node.upic_x = upic(node.pic, who).handle();
-            root_of(false, std::nullopt);
-        }
-        break;
-    }
-    case SequenceCode::SSS: {
-        const std::size_t sub = resolve(e.name_at(1), chain, &node);
-        node.subs = {sub};
-        const Node& s = *nodes[sub];
-        const SequenceRange f = e.frames_at(2);
-        node.n0 = f.n0 == 0 ? 1 : f.n0;
-        node.nf = f.nf == 0 ? s.count : f.nf;
-        node.nc = f.nc == 0 ? 1 : f.nc;
-        if (node.n0 > node.nf || node.nf > s.count) {
-            throw emu::InputError(who + ", FRAMES: N0 " + std::to_string(node.n0) + ", NF " +
-                                  std::to_string(node.nf) + ": SEQUENCE " + s.name + " HAS " +
-                                  std::to_string(s.count) + " FRAMES");
-        }
-        node.sources = node.nc * (node.nf - node.n0 + 1);
-        node.count = frames_with(node.sources, e.p);
-        inherit_roots(node, s);
-        break;
-    }
-    case SequenceCode::CSN:
-    case SequenceCode::CSC:
-    case SequenceCode::CSV: {
-        for (int i = 1; i <= e.p; ++i) {
-            const std::size_t sub = resolve(e.name_at(i), chain, &node);
-            node.subs.push_back(sub);
-            node.count += nodes[sub]->count;
-            inherit_roots(node, *nodes[sub]);
-        }
-        // l. 3096-3138: CSN's roots are all unstructured; CSC's all structured on one tree.
-        for (const std::size_t r : node.roots) {
-            const Node& root = *nodes[r];
-            const bool structured = root.structured_roots;
-            if (e.code == SequenceCode::CSN && structured) {
-                throw emu::InputError(who + ": CSN, BUT ITS ROOT PRIMARY SEQUENCE " + root.name +
-                                      " IS STRUCTURED (USE CSC OR CSV)");
-            }
-            if (e.code == SequenceCode::CSC && !structured) {
-                throw emu::InputError(who + ": CSC, BUT ITS ROOT PRIMARY SEQUENCE " + root.name +
-                                      " IS UNSTRUCTURED (USE CSV)");
-            }
-            if (e.code == SequenceCode::CSC && root.basis && nodes[node.roots[0]]->basis) {
-                const SpicArray first(area, *nodes[node.roots[0]]->basis);
-                const SpicArray other(area, *root.basis);
-                const std::string d = tree_difference(first, other);
-                if (!d.empty()) {
-                    throw emu::InputError(who + ": CSC, BUT THE ROOT PRIMARY SEQUENCES " +
-                                          nodes[node.roots[0]]->name + " AND " + root.name +
-                                          " DO NOT SHARE ONE SPIC TREE: " + d + " (USE CSV)");
-                }
-            }
-        }
-        break;
-    }
-    default:
-        resolve_structural(node, chain);
-        break;
-    }
+    kind_of(e.code).resolve(*this, at, e, chain);
+    const Node& node = *nodes[at];
     if (node.count < 1 || node.count > 32'767) {
-        throw emu::InputError(who + ": " + std::to_string(node.count) +
+        throw emu::InputError(node.where() + ": " + std::to_string(node.count) +
                               " FRAMES; A SEQUENCE HAS 1 TO 32767");
     }
     chain.pop_back();
     return at;
+}
+
+void State::root_of(std::size_t n, bool structured, std::optional<ArrayHandle> basis) {
+    Node& node = *nodes[n];
+    node.roots = {n};
+    node.structured_roots = structured;
+    node.unstructured_roots = !structured;
+    node.basis = basis;
+}
+
+int State::need_frame_set(Node& node, const SequenceEntry& e, int slot, bool structured) {
+    const std::string who = node.where();
+    const std::size_t f = frame_set(e.name_at(slot), who + ", SLOT S" + std::to_string(slot));
+    if (frame_sets[f].structured != structured) {
+        throw emu::InputError(who + ": FRAME SET " + e.name_at(slot) + " IS " +
+                              (structured ? "UNSTRUCTURED" : "STRUCTURED") + "; A" +
+                              (e.code == SequenceCode::SA ? "N " : " ") +
+                              std::string(sequence_mnemonic(e.code)) + " NAMES A SET OF " +
+                              (structured ? "STRUCTURED" : "UNSTRUCTURED") + " PICTURES");
+    }
+    node.frame_set = f;
+    return frame_sets[f].frames;
+}
+
+ArrayHandle State::angle_table(const std::string& t, const std::string& who) {
+    if (const auto it = tables.find(t); it != tables.end()) {
+        return it->second;
+    }
+    if (const auto h = in_core(area, ArrayKind::angle_table, t)) {
+        tables[t] = *h;
+        return *h;
+    }
+    if (!libraries.find(IndexId::angt, t)) {
+        throw emu::InputError(who + ": ANGLE TABLE " + t + " IS NOT IN THE LIBRARY");
+    }
+    const ArrayHandle h = AngleTable::load(area, t, libraries.fetch(IndexId::angt, t)).handle();
+    owned.push_back(h);
+    tables[t] = h;
+    return h;
+}
+
+int State::need_table(Node& node, const SequenceEntry& e, int spic_slot, int table_slot) {
+    const std::string who = node.where();
+    SpicArray spic = spic_with_upics(e.name_at(spic_slot), who);
+    const std::string t = e.name_at(table_slot);
+    const ArrayHandle h = angle_table(t, who);
+    const AngleTable table(area, h);
+    if (table.key_frames_used() == 0) {
+        throw emu::InputError(who + ": ANGLE TABLE " + t + " HAS NO KEY FRAMES");
+    }
+    // R-A6: rows naming nothing are ignored (and reported with each frame); a table whose
+    // segment rows all name nothing in the SPIC is refused.
+    int segments = 0;
+    int matched = 0;
+    for (int r = 1; r <= table.rows_used(); ++r) {
+        if (table.row_kind(r) == AngleRowKind::segment) {
+            ++segments;
+            const auto n = spic.find(table.name(r));
+            matched += n && upic_node(n->kind) ? 1 : 0;
+        }
+    }
+    if (segments > 0 && matched == 0) {
+        throw emu::InputError(who + ": NO ROW OF ANGLE TABLE " + t +
+                              " NAMES A SUB-PICTURE OF SPIC " + spic.name());
+    }
+    node.spic = spic.handle();
+    node.table = h;
+    return static_cast<int>(table.key_frames_used());
 }
 
 void State::release(Built& b) {
@@ -657,175 +521,121 @@ void hand_tree(Built& from, Built& made) {
 } // namespace
 
 Built State::build(std::size_t n, int k, const std::string& name, std::uint16_t frame) {
-    const Node& node = *nodes[n];
-    const SequenceEntry e = entry(node);
-    // Two frames under temporary names, the in-between of them under the name asked for. A pair
-    // whose frames carry trees of their own is made afresh (the in-between takes the tree);
-    // otherwise the two source pictures are kept for the next in-between between them.
-    auto between = [&](auto&& make, int a, int b, int r, int of, const std::string& how) {
-        keep_source(n, a, b, make);
-        keep_source(n, b, a, make);
-        const Built* ka = kept(n, a);
-        const Built* kb = kept(n, b);
-        if (ka != nullptr && kb != nullptr && !ka->own_tree && !kb->own_tree) {
-            Built made = inbetween(*ka, *kb, inbetween_fraction(r, of), name, frame);
-            made.ignored = ka->ignored;
-            made.how = how;
-            return made;
-        }
-        drop_kept(n, a);
-        drop_kept(n, b);
-        Built fa = make(a, temp_name(), std::uint16_t{1});
-        Built fb;
-        try {
-            fb = make(b, temp_name(), std::uint16_t{1});
-            Built made = inbetween(fa, fb, inbetween_fraction(r, of), name, frame);
-            hand_tree(fa, made);
-            made.ignored = fa.ignored;
-            made.how = how;
-            release(fa);
-            release(fb);
-            return made;
-        } catch (...) {
-            release(fa);
-            release(fb);
-            throw;
-        }
-    };
-    auto with_if = [&](auto&& make, const char* word) {
-        const Pick p = pick(node.sources, e.p, k);
-        if (p.r == 0) {
-            const std::string how = std::string(word) + " " + std::to_string(p.a);
-            if (e.p > 0) {
-                // In-betweens will be made from this picture: it is kept in core and the frame
-                // shown is a copy of it (a copy costs less than computing it again).
-                keep_source(n, p.a, std::min(p.a + 1, node.sources), make);
-                if (const Built* kp = kept(n, p.a); kp != nullptr && !kp->own_tree) {
-                    Built b = copy_of(*kp, name, frame);
-                    b.how = how + (kp->how.empty() ? "" : ": ") + kp->how;
-                    return b;
-                }
-                drop_kept(n, p.a);
-            }
-            Built b = make(p.a, name, frame);
-            b.how = how + (b.how.empty() ? "" : ": ") + b.how;
-            return b;
-        }
-        return between(make, p.a, p.b, p.r, p.n,
-                       "IN-BETWEEN " + std::to_string(p.r) + " OF " + std::to_string(p.n) + ", " +
-                           word + "S " + std::to_string(p.a) + "-" + std::to_string(p.b));
-    };
-    auto from_set = [&](int i, const std::string& nm, std::uint16_t f) {
-        return frame_set_frame(node, i, nm, f);
-    };
-    auto key = [&](int kf, const std::string& nm, std::uint16_t f) {
-        const SpicArray spic(area, *node.spic);
-        const AngleTable table(area, *node.table);
-        FrameResult r = compute_pose(area, spic, table, column_values(area, table, kf), nm, f,
-                                     "column " + std::to_string(kf));
-        Built b{.picture = std::move(r.picture),
-                .tree = spic.handle(),
-                .own_tree = false,
-                .ignored = std::move(r.ignored),
-                .points = r.points,
-                .how = {}};
-        return b;
-    };
-    auto keyed = [&]() {
-        const Pick p = pick(node.sources, e.p, k);
-        if (p.r == 0 || method == InbetweenMethod::points) {
-            return with_if(key, "KEY FRAME");
-        }
-        // The other way of R-A5: the angle columns interpolated, the picture computed again.
-        const SpicArray spic(area, *node.spic);
-        const AngleTable table(area, *node.table);
-        const PoseValues v =
-            interpolate(column_values(area, table, p.a), column_values(area, table, p.b),
-                        inbetween_fraction(p.r, p.n));
-        FrameResult r = compute_pose(area, spic, table, v, name, frame,
-                                     "columns " + std::to_string(p.a) + "-" + std::to_string(p.b));
-        return Built{.picture = std::move(r.picture),
-                     .tree = spic.handle(),
-                     .own_tree = false,
-                     .ignored = std::move(r.ignored),
-                     .points = r.points,
-                     .how = "IN-BETWEEN " + std::to_string(p.r) + " OF " + std::to_string(p.n) +
-                            " BY ANGLES, KEY FRAMES " + std::to_string(p.a) + "-" +
-                            std::to_string(p.b)};
-    };
+    const SequenceEntry e = entry(*nodes[n]);
+    return kind_of(e.code).frame(*this, n, e, k, name, frame);
+}
 
-    switch (e.code) {
-    case SequenceCode::SA:
-    case SequenceCode::SPSS:
-        return with_if(from_set, "FRAME");
-    case SequenceCode::SPST:
-        return keyed();
-    case SequenceCode::SPSB:
-        // The frame set is kept "to avoid continual recalculation" (l. 3035-3041): its frames
-        // are the key frames; in-betweens by angles need the table.
-        if (method == InbetweenMethod::points) {
-            return with_if(from_set, "KEY FRAME");
-        }
-        return keyed();
-    case SequenceCode::SL: {
-        const int j = e.p & 0xFF;
-        auto pic = [&](int i, const std::string& nm, std::uint16_t f) {
-            if (i == 1) {
-                Built b = upic_picture(UpicArray(area, *node.upic_x), nm, f);
-                b.how = "UPICX";
-                return b;
-            }
-            if (node.upic_y) {
-                Built b = upic_picture(UpicArray(area, *node.upic_y), nm, f);
-                b.how = "UPICY";
-                return b;
-            }
-            Built b = frame_set_frame(node, i - 1, nm, f);
-            b.how = "UPICY[" + std::to_string(i - 1) + "]";
+// Two frames under temporary names, the in-between of them under the name asked for. A pair
+// whose frames carry trees of their own is made afresh (the in-between takes the tree);
+// otherwise the two source pictures are kept for the next in-between between them.
+Built State::between(std::size_t n, const Make& make, int a, int b, int r, int of,
+                     const std::string& how, const std::string& name, std::uint16_t frame) {
+    keep_source(n, a, b, make);
+    keep_source(n, b, a, make);
+    const Built* ka = kept(n, a);
+    const Built* kb = kept(n, b);
+    if (ka != nullptr && kb != nullptr && !ka->own_tree && !kb->own_tree) {
+        Built made = inbetween(*ka, *kb, inbetween_fraction(r, of), name, frame);
+        made.ignored = ka->ignored;
+        made.how = how;
+        return made;
+    }
+    drop_kept(n, a);
+    drop_kept(n, b);
+    Built fa = make(a, temp_name(), std::uint16_t{1});
+    Built fb;
+    try {
+        fb = make(b, temp_name(), std::uint16_t{1});
+        Built made = inbetween(fa, fb, inbetween_fraction(r, of), name, frame);
+        hand_tree(fa, made);
+        made.ignored = fa.ignored;
+        made.how = how;
+        release(fa);
+        release(fb);
+        return made;
+    } catch (...) {
+        release(fa);
+        release(fb);
+        throw;
+    }
+}
+
+Built State::with_if(std::size_t n, int k, int interpolation, const Make& make, const char* word,
+                     const std::string& name, std::uint16_t frame) {
+    const Pick p = pick(nodes[n]->sources, interpolation, k);
+    if (p.r != 0) {
+        return between(n, make, p.a, p.b, p.r, p.n,
+                       "IN-BETWEEN " + std::to_string(p.r) + " OF " + std::to_string(p.n) + ", " +
+                           word + "S " + std::to_string(p.a) + "-" + std::to_string(p.b),
+                       name, frame);
+    }
+    const std::string how = std::string(word) + " " + std::to_string(p.a);
+    if (interpolation > 0) {
+        // In-betweens will be made from this picture: it is kept in core and the frame shown
+        // is a copy of it (a copy costs less than computing it again).
+        keep_source(n, p.a, std::min(p.a + 1, nodes[n]->sources), make);
+        if (const Built* kp = kept(n, p.a); kp != nullptr && !kp->own_tree) {
+            Built b = copy_of(*kp, name, frame);
+            b.how = how + (kp->how.empty() ? "" : ": ") + kp->how;
             return b;
-        };
-        if (k == 1) {
-            return pic(1, name, frame);
         }
-        if (k <= j + 1) {
-            return between(pic, 1, 2, k - 1, j,
-                           "INTERPOLATION " + std::to_string(k - 1) + " OF " + std::to_string(j));
-        }
-        return pic(k - j, name, frame);
+        drop_kept(n, p.a);
     }
-    case SequenceCode::SM:
-        if (node.pic_spic) {
-            return spic_picture(SpicArray(area, *node.pic_spic), name, frame);
-        }
-        return upic_picture(UpicArray(area, *node.upic_x), name, frame);
-    case SequenceCode::SSS: {
-        const int span = node.nf - node.n0 + 1;
-        auto sub = [&](int i, const std::string& nm, std::uint16_t f) {
-            const int base = node.n0 + (i - 1) % span;
-            Built b = build(node.subs[0], base, nm, f);
-            b.how = nodes[node.subs[0]]->name + " FRAME " + std::to_string(base) + ": " + b.how;
-            return b;
+    Built b = make(p.a, name, frame);
+    b.how = how + (b.how.empty() ? "" : ": ") + b.how;
+    return b;
+}
+
+Built State::key_frame(const Node& node, int column, const std::string& name, std::uint16_t frame) {
+    const SpicArray spic(area, *node.spic);
+    const AngleTable table(area, *node.table);
+    FrameResult r = compute_pose(area, spic, table, column_values(area, table, column), name, frame,
+                                 "column " + std::to_string(column));
+    return Built{.picture = std::move(r.picture),
+                 .tree = spic.handle(),
+                 .own_tree = false,
+                 .ignored = std::move(r.ignored),
+                 .points = r.points,
+                 .how = {}};
+}
+
+Built State::keyed(std::size_t n, int k, int interpolation, const std::string& name,
+                   std::uint16_t frame) {
+    const Node& node = *nodes[n];
+    const Pick p = pick(node.sources, interpolation, k);
+    if (p.r == 0 || method == InbetweenMethod::points) {
+        const Make key = [this, &node](int kf, const std::string& nm, std::uint16_t f) {
+            return key_frame(node, kf, nm, f);
         };
-        return with_if(sub, "SELECTED FRAME");
+        return with_if(n, k, interpolation, key, "KEY FRAME", name, frame);
     }
-    case SequenceCode::CSN:
-    case SequenceCode::CSC:
-    case SequenceCode::CSV: {
-        int at = k;
-        for (const std::size_t s : node.subs) {
-            if (at <= nodes[s]->count) {
-                Built b = build(s, at, name, frame);
-                b.how = nodes[s]->name + " FRAME " + std::to_string(at) + ": " + b.how;
-                return b;
+    // The other way of R-A5: the angle columns interpolated, the picture computed again.
+    const SpicArray spic(area, *node.spic);
+    const AngleTable table(area, *node.table);
+    const PoseValues v = interpolate(column_values(area, table, p.a),
+                                     column_values(area, table, p.b), inbetween_fraction(p.r, p.n));
+    FrameResult r = compute_pose(area, spic, table, v, name, frame,
+                                 "columns " + std::to_string(p.a) + "-" + std::to_string(p.b));
+    return Built{.picture = std::move(r.picture),
+                 .tree = spic.handle(),
+                 .own_tree = false,
+                 .ignored = std::move(r.ignored),
+                 .points = r.points,
+                 .how = "IN-BETWEEN " + std::to_string(p.r) + " OF " + std::to_string(p.n) +
+                        " BY ANGLES, KEY FRAMES " + std::to_string(p.a) + "-" +
+                        std::to_string(p.b)};
+}
+
+const SequenceKind& kind_of(SequenceCode code) {
+    for (const auto group : {primary_kinds(), secondary_kinds(), structural_kinds()}) {
+        for (const SequenceKind& kind : group) {
+            if (kind.code == code) {
+                return kind;
             }
-            at -= nodes[s]->count;
         }
-        break;
     }
-    default:
-        return structural(node, k, name, frame);
-    }
-    throw ArrayError(node.where() + ": frame " + std::to_string(k) + " is past the last");
+    throw ArrayError("sequence code X'" + std::to_string(static_cast<int>(code)) +
+                     "' has no interpreter");
 }
 
 } // namespace seq

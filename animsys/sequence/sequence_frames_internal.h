@@ -10,6 +10,7 @@
 #include "animsys/sequence/sequence_frames.h"
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -91,21 +92,33 @@ struct State {
     std::vector<Cached> sources_kept;
     // The source picture `source` of node n: kept, or made by `make` and kept (giving up a kept
     // picture other than source `partner`, the other picture of the pair).
-    template <typename Make> void keep_source(std::size_t n, int source, int partner, Make&& make);
+    template <typename MakeFn>
+    void keep_source(std::size_t n, int source, int partner, MakeFn&& make);
     const Built* kept(std::size_t n, int source) const;
     void drop_kept(std::size_t n, int source);
     // A copy of a kept picture under the name and frame asked for (the tree is shared).
     Built copy_of(const Built& from, const std::string& name, std::uint16_t frame);
 
-    // Resolution (sequence_frames.cpp).
+    // Resolution (sequence_frames.cpp): the sequence of this name, its node resolved by its
+    // kind (sequence_kinds.h); nodes already resolved are shared.
     std::size_t resolve(const std::string& name, std::vector<std::string>& chain,
                         const Node* referrer);
+    std::size_t read_node(const std::string& name, const std::string& by,
+                          const std::vector<std::string>& chain, bool referred);
     SpicArray spic_with_upics(const std::string& name, const std::string& who);
     UpicArray upic(const PicName& pic, const std::string& who);
     std::size_t frame_set(const std::string& name, const std::string& who);
     std::string temp_name();
+    // Steps the kinds resolve with: node n is its own root primary; the frame set of slot
+    // `slot` (of that kind) and its frame count; the SPIC and angle table of the slots and the
+    // table's key-frame count (R-A6 checked).
+    void root_of(std::size_t n, bool structured, std::optional<ArrayHandle> basis);
+    int need_frame_set(Node& node, const SequenceEntry& e, int slot, bool structured);
+    int need_table(Node& node, const SequenceEntry& e, int spic_slot, int table_slot);
+    ArrayHandle angle_table(const std::string& name, const std::string& who);
+    void inherit_roots(Node& node, const Node& sub);
 
-    // Frames (sequence_frames.cpp): frame k of node n, named name(frame).
+    // Frames (sequence_frames.cpp): frame k of node n, named name(frame), made by its kind.
     Built build(std::size_t n, int k, const std::string& name, std::uint16_t frame);
     Built frame_set_frame(const Node& node, int i, const std::string& name, std::uint16_t frame);
     Built upic_picture(const UpicArray& upic, const std::string& name, std::uint16_t frame);
@@ -113,15 +126,56 @@ struct State {
     Built inbetween(const Built& from, const Built& to, double t, const std::string& name,
                     std::uint16_t frame);
     void release(Built& b);
-
-    // The structural secondaries (sequence_frames_structural.cpp).
-    void resolve_structural(Node& node, std::vector<std::string>& chain);
-    Built structural(const Node& node, int k, const std::string& name, std::uint16_t frame);
-    void inherit_roots(Node& node, const Node& sub);
+    // Steps the kinds make frames with. `make` makes source picture i of node n.
+    using Make = std::function<Built(int, const std::string&, std::uint16_t)>;
+    // In-between r of `of` between sources a and b (kept in core for the next one).
+    Built between(std::size_t n, const Make& make, int a, int b, int r, int of,
+                  const std::string& how, const std::string& name, std::uint16_t frame);
+    // Frame k of node n's sources under its interpolation factor (l. 2880-2896).
+    Built with_if(std::size_t n, int k, int interpolation, const Make& make, const char* word,
+                  const std::string& name, std::uint16_t frame);
+    // The SPIC posed by key-frame column `column` of the node's angle table.
+    Built key_frame(const Node& node, int column, const std::string& name, std::uint16_t frame);
+    // SPST (and SPSB by angles): key frames, in-betweens by `method` (R-A5).
+    Built keyed(std::size_t n, int k, int interpolation, const std::string& name,
+                std::uint16_t frame);
 };
 
-template <typename Make>
-void State::keep_source(std::size_t n, int source, int partner, Make&& make) {
+// The structural secondaries' edit of one frame (sequence_frames_structural.cpp).
+enum class Edit { delete_branch, add_son, replace_node, replace_branch };
+
+// What goes into the tree: a branch (or a node) of a source frame's tree, or a single UPIC.
+struct Graft {
+    const Built* source = nullptr;
+    int root = 0;   // the source tree's row; 0 for an unstructured source (one UPIC)
+    PicName upic{}; // that UPIC's name (unstructured source)
+    bool whole_branch = true;
+    int hinge = 0; // HFN of the graft's root; 0 = X's own (SSRP)
+};
+
+// What a structural secondary does to frame k (X is the entry's S2): the edit and, but for
+// SSDP, the graft, whose source picture the planner makes in `source`.
+struct StructuralEdit {
+    Edit what = Edit::delete_branch;
+    bool grafts = false;
+    Graft graft{};
+};
+using PlanEdit = StructuralEdit (*)(State& s, const Node& node, const SequenceEntry& e, int k,
+                                    Built& source, const std::string& who);
+// Frame k of a structural secondary: its base's frame, edited inside the range (n0, NC, nf).
+Built structural_frame(State& s, std::size_t n, const SequenceEntry& e, int k,
+                       const std::string& name, std::uint16_t frame, PlanEdit plan);
+// The resolution all five share: the base (S1), its frame range (slot frames_slot).
+void resolve_structural_base(State& s, std::size_t n, const SequenceEntry& e,
+                             std::vector<std::string>& chain, int frames_slot);
+// The planners' sources: the node's picture (SSAP, SSRP) or SEQ-Y's frame (SSRS, SSAS) with
+// branch y of it (blank: its whole tree).
+void picture_source(State& s, const Node& node, Built& source, Graft& g);
+void sequence_source(State& s, const Node& node, int k, const std::string& y, Built& source,
+                     Graft& g, const std::string& who);
+
+template <typename MakeFn>
+void State::keep_source(std::size_t n, int source, int partner, MakeFn&& make) {
     if (kept(n, source) != nullptr) {
         return;
     }
@@ -149,6 +203,10 @@ Pick pick(int m, int interpolation, int k);
 // A UPIC array of a library form (rows 1..NU) made in core under `name`; checked first.
 UpicArray upic_from_bytes(ArrayArea& area, const ArrayName& name,
                           std::span<const std::uint8_t> bytes, const std::string& what);
+// An array of this kind and name already in core (read by the caller or another sequence).
+std::optional<ArrayHandle> in_core(ArrayArea& area, ArrayKind kind, const std::string& name);
+// A SPIC row that holds a UPIC (KIND X'01' or X'03').
+bool upic_node(SpicRowKind kind);
 // The part of a picture of B name b; nullptr when none.
 const PicturePart* part_of(const CompletedPicture& picture, const std::string& b);
 

@@ -19,21 +19,6 @@ namespace anim::seq {
 
 namespace {
 
-bool upic_node(SpicRowKind kind) {
-    return kind == SpicRowKind::upic || kind == SpicRowKind::frame_set;
-}
-
-enum class Edit { delete_branch, add_son, replace_node, replace_branch };
-
-// What goes into the tree: a branch (or a node) of a source frame's tree, or a single UPIC.
-struct Graft {
-    const Built* source = nullptr;
-    int root = 0;   // the source tree's row; 0 for an unstructured source (one UPIC)
-    PicName upic{}; // that UPIC's name (unstructured source)
-    bool whole_branch = true;
-    int hinge = 0; // HFN of the graft's root; 0 = X's own (SSRP)
-};
-
 int emit(SpicArray& to, int father, const std::string& b, const std::string& a, SpicRowKind kind,
          int hinge) {
     if (father == 0) {
@@ -48,19 +33,19 @@ int emit(SpicArray& to, int father, const std::string& b, const std::string& a, 
 
 } // namespace
 
-void State::resolve_structural(Node& node, std::vector<std::string>& chain) {
-    const SequenceEntry e = entry(node);
+void resolve_structural_base(State& s, std::size_t n, const SequenceEntry& e,
+                             std::vector<std::string>& chain, int frames_slot) {
+    Node& node = *s.nodes[n];
     const std::string who = node.where();
-    const std::string code(sequence_mnemonic(e.code));
-    const std::size_t base = resolve(e.name_at(1), chain, &node);
+    const std::size_t base = s.resolve(e.name_at(1), chain, &node);
     node.subs = {base};
-    inherit_roots(node, *nodes[base]);
-    const Node& b = *nodes[base];
+    s.inherit_roots(node, *s.nodes[base]);
+    const Node& b = *s.nodes[base];
     if (b.unstructured_roots) {
-        throw emu::InputError(who + ": " + code + " MODIFIES THE SPIC OF A STRUCTURED SEQUENCE, " +
-                              "BUT " + b.name + " HAS UNSTRUCTURED FRAMES");
+        throw emu::InputError(who + ": " + std::string(sequence_mnemonic(e.code)) +
+                              " MODIFIES THE SPIC OF A STRUCTURED SEQUENCE, " + "BUT " + b.name +
+                              " HAS UNSTRUCTURED FRAMES");
     }
-    const int frames_slot = e.code == SequenceCode::SSDP ? 3 : 5;
     const SequenceRange f = e.frames_at(frames_slot);
     const int n0 = f.n0 == 0 ? 1 : f.n0;
     const int nf = f.nf == 0 ? b.count : f.nf;
@@ -74,23 +59,6 @@ void State::resolve_structural(Node& node, std::vector<std::string>& chain) {
                               std::to_string(b.count) + " FRAMES");
     }
     node.count = b.count;
-    if (e.code == SequenceCode::SSAP || e.code == SequenceCode::SSRP) {
-        node.pic = e.pic_at(3);
-        if (node.pic.b.empty()) {
-            node.pic_spic = spic_with_upics(node.pic.a, who).handle();
-        } else {
-            node.upic_x = upic(node.pic, who).handle();
-        }
-    }
-    if (e.code == SequenceCode::SSRS || e.code == SequenceCode::SSAS) {
-        const std::size_t y = resolve(e.name_at(3), chain, &node);
-        node.subs.push_back(y);
-        inherit_roots(node, *nodes[y]);
-        if (nodes[y]->unstructured_roots) {
-            throw emu::InputError(who + ": SEQ-Y " + nodes[y]->name +
-                                  " HAS UNSTRUCTURED FRAMES; ITS BRANCH CANNOT BE TAKEN");
-        }
-    }
 }
 
 namespace {
@@ -267,105 +235,64 @@ Built edit_frame(State& s, Built& base, const std::string& x, Edit what, const G
 
 } // namespace
 
-Built State::structural(const Node& node, int k, const std::string& name, std::uint16_t frame) {
-    const SequenceEntry e = entry(node);
-    Built base = build(node.subs[0], k, name, frame);
+void picture_source(State& s, const Node& node, Built& source, Graft& g) {
+    if (node.pic_spic) {
+        source = s.spic_picture(SpicArray(s.area, *node.pic_spic), s.temp_name(), 1);
+        g.root = SpicArray::principal_row;
+    } else {
+        source = s.upic_picture(UpicArray(s.area, *node.upic_x), s.temp_name(), 1);
+        g.upic = node.pic;
+    }
+    g.source = &source;
+}
+
+void sequence_source(State& s, const Node& node, int k, const std::string& y, Built& source,
+                     Graft& g, const std::string& who) {
+    const Node& ys = *s.nodes[node.subs[1]];
+    const int j = (k - node.first) % ys.count + 1; // SEQ-Y's frames, cycled
+    source = s.build(node.subs[1], j, s.temp_name(), 1);
+    g.source = &source;
+    if (!source.tree) {
+        throw emu::InputError(who + ": FRAME " + std::to_string(j) + " OF SEQ-Y " + ys.name +
+                              " IS UNSTRUCTURED");
+    }
+    if (y.empty()) {
+        g.root = SpicArray::principal_row; // "which may in fact be the entire SPIC"
+        return;
+    }
+    const auto yn = SpicArray(s.area, *source.tree).find(y);
+    if (!yn) {
+        throw emu::InputError(who + ": BRANCH " + y + " IS NOT IN FRAME " + std::to_string(j) +
+                              " OF SEQ-Y " + ys.name);
+    }
+    g.root = yn->row;
+}
+
+Built structural_frame(State& s, std::size_t n, const SequenceEntry& e, int k,
+                       const std::string& name, std::uint16_t frame, PlanEdit plan) {
+    const Node& node = *s.nodes[n];
+    const std::string base_name = s.nodes[node.subs[0]]->name;
+    Built base = s.build(node.subs[0], k, name, frame);
     if (k < node.first || k > node.last) {
-        base.how = "UNCHANGED " + nodes[node.subs[0]]->name + " FRAME " + std::to_string(k) + ": " +
-                   base.how;
+        base.how = "UNCHANGED " + base_name + " FRAME " + std::to_string(k) + ": " + base.how;
         return base;
     }
     const std::string who = node.where() + ", FRAME " + std::to_string(k);
     Built source;
     try {
         if (!base.tree) {
-            throw emu::InputError(who + ": THE FRAME OF " + nodes[node.subs[0]]->name +
-                                  " IS UNSTRUCTURED");
+            throw emu::InputError(who + ": THE FRAME OF " + base_name + " IS UNSTRUCTURED");
         }
-        Graft g;
-        Edit what = Edit::delete_branch;
-        std::string x = e.name_at(2);
-        auto picture_source = [&]() {
-            if (node.pic_spic) {
-                source = spic_picture(SpicArray(area, *node.pic_spic), temp_name(), 1);
-                g.root = SpicArray::principal_row;
-            } else {
-                source = upic_picture(UpicArray(area, *node.upic_x), temp_name(), 1);
-                g.upic = node.pic;
-            }
-            g.source = &source;
-        };
-        auto sequence_source = [&](const std::string& y) {
-            const Node& ys = *nodes[node.subs[1]];
-            const int j = (k - node.first) % ys.count + 1; // SEQ-Y's frames, cycled
-            source = build(node.subs[1], j, temp_name(), 1);
-            g.source = &source;
-            if (!source.tree) {
-                throw emu::InputError(who + ": FRAME " + std::to_string(j) + " OF SEQ-Y " +
-                                      ys.name + " IS UNSTRUCTURED");
-            }
-            if (y.empty()) {
-                g.root = SpicArray::principal_row; // "which may in fact be the entire SPIC"
-                return;
-            }
-            const auto yn = SpicArray(area, *source.tree).find(y);
-            if (!yn) {
-                throw emu::InputError(who + ": BRANCH " + y + " IS NOT IN FRAME " +
-                                      std::to_string(j) + " OF SEQ-Y " + ys.name);
-            }
-            g.root = yn->row;
-        };
-        switch (e.code) {
-        case SequenceCode::SSDP:
-            break;
-        case SequenceCode::SSAP:
-            picture_source();
-            what = Edit::add_son;
-            g.hinge = e.hinge_at(6);
-            break;
-        case SequenceCode::SSRP: {
-            picture_source();
-            what = (e.p & ssrp_replace_branch_x) != 0 ? Edit::replace_branch : Edit::replace_node;
-            g.whole_branch = (e.p & ssrp_take_branch_y) != 0;
-            g.hinge = e.hinge_at(7);
-            const std::string y = e.name_at(6);
-            if (!y.empty()) {
-                if (g.root == 0) {
-                    if (y != node.pic.b) {
-                        throw emu::InputError(who + ": NODE " + y + " IS NOT IN UPIC " +
-                                              node.pic.a + "." + node.pic.b);
-                    }
-                } else {
-                    const auto yn = SpicArray(area, *source.tree).find(y);
-                    if (!yn) {
-                        throw emu::InputError(who + ": NODE " + y + " IS NOT IN SPIC " +
-                                              node.pic.a);
-                    }
-                    g.root = yn->row;
-                }
-            }
-            break;
-        }
-        case SequenceCode::SSRS:
-            sequence_source(e.name_at(4));
-            what = Edit::replace_branch;
-            g.hinge = e.hinge_at(6);
-            break;
-        default: // SSAS
-            sequence_source(e.name_at(4));
-            what = Edit::add_son;
-            g.hinge = e.hinge_at(6);
-            break;
-        }
+        const StructuralEdit edit = plan(s, node, e, k, source, who);
         Built out =
-            edit_frame(*this, base, x, what, e.code == SequenceCode::SSDP ? nullptr : &g, who);
-        out.how = std::string(sequence_mnemonic(e.code)) + " OF " + nodes[node.subs[0]]->name +
-                  " FRAME " + std::to_string(k) + ": " + base.how;
-        release(source);
+            edit_frame(s, base, e.name_at(2), edit.what, edit.grafts ? &edit.graft : nullptr, who);
+        out.how = std::string(sequence_mnemonic(e.code)) + " OF " + base_name + " FRAME " +
+                  std::to_string(k) + ": " + base.how;
+        s.release(source);
         return out;
     } catch (...) {
-        release(source);
-        release(base);
+        s.release(source);
+        s.release(base);
         throw;
     }
 }
