@@ -36,6 +36,9 @@ add_library(m44_animsys STATIC
   batch/deck.cpp
   batch/deck_cards.cpp
   batch/deck_items.cpp
+  batch/deck_sequences.cpp
+  batch/deck_sequences_primary.cpp
+  batch/deck_sequences_secondary.cpp
   batch/deck_loader.cpp
   batch/deck_loader_build.cpp
   batch/deck_loader_job.cpp

@@ -99,11 +99,7 @@ void check_hinge_rows(const Deck& deck, std::span<const Card> cards) {
 } // namespace
 
 const char* sequence_code_mnemonic(SequenceCode code) {
-    static constexpr std::array<const char*, 16> names{
-        "?",   "SA",  "SL",  "SM",   "SPSS", "SPST", "SPSB", "SSS",
-        "CSN", "CSC", "CSV", "SSDP", "SSAP", "SSRP", "SSRS", "SSAS"};
-    const auto i = static_cast<std::size_t>(code);
-    return i < names.size() ? names[i] : "?";
+    return sequence_mnemonic(code).data(); // the table's literals, each NUL-terminated
 }
 
 std::vector<Card> cards_from_text(std::string_view text) {

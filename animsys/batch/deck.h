@@ -11,6 +11,8 @@
 // stores nothing from a bad deck.
 #pragma once
 
+#include "animsys/core/sequence_code.h"
+
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -106,23 +108,7 @@ struct AngleTableItem {
 };
 
 // ---- sequence table (layouts.md section 5) ----
-enum class SequenceCode : std::uint8_t {
-    sa = 0x01,
-    sl = 0x02,
-    sm = 0x03,
-    spss = 0x04,
-    spst = 0x05,
-    spsb = 0x06,
-    sss = 0x07,
-    csn = 0x08,
-    csc = 0x09,
-    csv = 0x0A,
-    ssdp = 0x0B,
-    ssap = 0x0C,
-    ssrp = 0x0D,
-    ssrs = 0x0E,
-    ssas = 0x0F,
-};
+// The codes are the sequence table's (animsys/core/sequence_code.h).
 const char* sequence_code_mnemonic(SequenceCode code);
 
 struct FrameRange {
@@ -132,7 +118,7 @@ struct FrameRange {
 };
 struct SequenceItem {
     std::string name{};
-    SequenceCode code = SequenceCode::sa;
+    SequenceCode code = SequenceCode::SA;
     // The row's P byte: IF (SA, SPSS, SPST, SPSB, SSS), j (SL), the name count (CSN, CSC, CSV),
     // the SSRP bits (X'01' replace branch X, X'02' take branch Y), otherwise 0.
     int p = 0;

@@ -4,6 +4,8 @@
 // check that needs no library is made here, before the caller stores anything.
 #include "animsys/batch/deck_items.h"
 
+#include "animsys/batch/deck_sequences.h"
+
 #include <algorithm>
 #include <array>
 #include <set>
@@ -11,8 +13,6 @@
 
 namespace anim::batch::detail {
 namespace {
-
-constexpr int max_halfword = 32767;
 
 bool is_reserved_row(std::string_view name) {
     return name == "XAXIS" || name == "YAXIS" || name == "ROTATE" || name == "SCALE";
@@ -137,16 +137,6 @@ template <typename Row> void main_card_common(const Card& card, Row& row) {
     frame_fields(card, row.f0, row.ff);
     row.e0 = envelope_fields(card, "0");
     row.card = card.number;
-}
-
-std::optional<SequenceCode> code_of(std::string_view mnemonic) {
-    for (int k = 0x01; k <= 0x0F; ++k) {
-        const auto code = static_cast<SequenceCode>(k);
-        if (mnemonic == sequence_code_mnemonic(code)) {
-            return code;
-        }
-    }
-    return std::nullopt;
 }
 
 } // namespace
@@ -374,7 +364,7 @@ AngleTableItem parse_angle_table(const Statement& st, DataCards data) {
 SequenceItem parse_sequence(const Statement& st) {
     const Operand& code_op = st.required("CODE", "SEQ");
     const std::string mnemonic = single(code_op).text;
-    const auto code = code_of(mnemonic);
+    const auto code = sequence_code_of(mnemonic);
     if (!code) {
         fail(*code_op.card, code_op.from, code_op.to, "CODE",
              "CODE=" + mnemonic +
@@ -383,163 +373,8 @@ SequenceItem parse_sequence(const Statement& st) {
     }
     SequenceItem item{
         .name = name_value(st.required("NAME", "SEQ")), .code = *code, .card = st.card->number};
-    const std::string what = mnemonic;
-    const auto frames = [&] {
-        for (auto [key, field] :
-             {std::pair{"N0", &item.frames.n0}, std::pair{"NF", &item.frames.nf},
-              std::pair{"NC", &item.frames.nc}}) {
-            if (const Operand* op = st.find(key)) {
-                *field = int_value(*op, 1, max_halfword);
-            }
-        }
-        if (item.frames.n0 != 0 && item.frames.nf != 0 && item.frames.n0 > item.frames.nf) {
-            const Operand& nf = *st.find("NF");
-            fail(*nf.card, nf.from, nf.to, "NF",
-                 "N0=" + std::to_string(item.frames.n0) +
-                     " IS AFTER NF=" + std::to_string(item.frames.nf));
-        }
-    };
-    const auto interpolation = [&] {
-        if (const Operand* op = st.find("IF")) {
-            item.p = int_value(*op, -128, 127);
-        }
-    };
-    const auto name_of = [&](std::string_view key) { return name_value(st.required(key, what)); };
-    const auto optional_name = [&](std::string_view key) {
-        const Operand* op = st.find(key);
-        return op == nullptr ? std::string{} : name_value(*op);
-    };
-    const auto hinge = [&](bool needed) {
-        const Operand* op = needed ? &st.required("HINGE", what) : st.find("HINGE");
-        if (op != nullptr) {
-            item.hinge = int_value(*op, 2, max_halfword);
-        }
-    };
-    switch (*code) {
-    case SequenceCode::sa:
-        st.allow_only({"NAME", "CODE", "SET", "IF"}, what);
-        item.frame_set = name_of("SET");
-        interpolation();
-        break;
-    case SequenceCode::sl: {
-        st.allow_only({"NAME", "CODE", "FROM", "TO", "J"}, what);
-        const Operand& from = st.required("FROM", what);
-        item.pic = pic_value(from);
-        if (!item.pic.is_upic) {
-            fail(*from.card, from.from, from.to, "FROM",
-                 "SL STARTS FROM A UPIC: A.B, OR .B WHEN IT BELONGS TO NO SPIC");
-        }
-        item.pic_to = pic_value(st.required("TO", what));
-        if (const Operand* j = st.find("J")) {
-            item.p = int_value(*j, 0, 255);
-        }
-        break;
-    }
-    case SequenceCode::sm:
-        st.allow_only({"NAME", "CODE", "PIC"}, what);
-        item.pic = pic_value(st.required("PIC", what));
-        break;
-    case SequenceCode::spss:
-        st.allow_only({"NAME", "CODE", "SET", "SPIC", "IF"}, what);
-        item.frame_set = name_of("SET");
-        item.spic = optional_name("SPIC");
-        interpolation();
-        break;
-    case SequenceCode::spst:
-        st.allow_only({"NAME", "CODE", "SPIC", "ANGT", "IF"}, what);
-        item.spic = name_of("SPIC");
-        item.angle_table = name_of("ANGT");
-        interpolation();
-        break;
-    case SequenceCode::spsb:
-        st.allow_only({"NAME", "CODE", "SET", "SPIC", "ANGT", "IF"}, what);
-        item.frame_set = name_of("SET");
-        item.spic = name_of("SPIC");
-        item.angle_table = name_of("ANGT");
-        interpolation();
-        break;
-    case SequenceCode::sss:
-        st.allow_only({"NAME", "CODE", "SEQ", "IF", "N0", "NF", "NC"}, what);
-        item.sequence = name_of("SEQ");
-        interpolation();
-        frames();
-        break;
-    case SequenceCode::csn:
-    case SequenceCode::csc:
-    case SequenceCode::csv: {
-        st.allow_only({"NAME", "CODE", "SEQS"}, what);
-        const Operand& seqs = st.required("SEQS", what);
-        if (seqs.values.size() < 2 || seqs.values.size() > 5) {
-            fail(*seqs.card, seqs.from, seqs.to, "SEQS",
-                 what + " CONCATENATES 2 TO 5 SEQUENCES, NOT " +
-                     std::to_string(seqs.values.size()));
-        }
-        for (const Value& v : seqs.values) {
-            item.names.push_back(name_value(v, "SEQS"));
-        }
-        item.p = static_cast<int>(item.names.size());
-        break;
-    }
-    case SequenceCode::ssdp:
-        st.allow_only({"NAME", "CODE", "SEQ", "NODE", "N0", "NF", "NC"}, what);
-        item.sequence = name_of("SEQ");
-        item.node = name_of("NODE");
-        frames();
-        break;
-    case SequenceCode::ssap:
-        st.allow_only({"NAME", "CODE", "SEQ", "NODE", "PIC", "HINGE", "N0", "NF", "NC"}, what);
-        item.sequence = name_of("SEQ");
-        item.node = name_of("NODE");
-        item.pic = pic_value(st.required("PIC", what));
-        hinge(true);
-        frames();
-        break;
-    case SequenceCode::ssrp: {
-        st.allow_only({"NAME", "CODE", "SEQ", "NODE", "PIC", "YNODE", "HINGE", "REPLACE", "TAKE",
-                       "N0", "NF", "NC"},
-                      what);
-        item.sequence = name_of("SEQ");
-        item.node = name_of("NODE");
-        item.pic = pic_value(st.required("PIC", what));
-        item.node_y = optional_name("YNODE");
-        hinge(false);
-        // P bits (layouts.md section 5): X'01' replace the branch X, X'02' take the branch Y.
-        for (auto [key, bit] : {std::pair{"REPLACE", 0x01}, std::pair{"TAKE", 0x02}}) {
-            if (const Operand* op = st.find(key)) {
-                const Value& v = single(*op);
-                if (v.text != "NODE" && v.text != "BRANCH") {
-                    fail(*v.card, v.from, v.to, key,
-                         std::string(key) + "=" + v.text + " IS NEITHER NODE NOR BRANCH");
-                }
-                if (v.text == "BRANCH") {
-                    item.p |= bit;
-                }
-            }
-        }
-        frames();
-        break;
-    }
-    case SequenceCode::ssrs:
-        st.allow_only(
-            {"NAME", "CODE", "SEQ", "BRANCH", "SEQY", "YBRANCH", "HINGE", "N0", "NF", "NC"}, what);
-        item.sequence = name_of("SEQ");
-        item.node = name_of("BRANCH");
-        item.sequence_y = name_of("SEQY");
-        item.node_y = optional_name("YBRANCH");
-        hinge(false);
-        frames();
-        break;
-    case SequenceCode::ssas:
-        st.allow_only({"NAME", "CODE", "SEQ", "NODE", "SEQY", "YBRANCH", "HINGE", "N0", "NF", "NC"},
-                      what);
-        item.sequence = name_of("SEQ");
-        item.node = name_of("NODE");
-        item.sequence_y = name_of("SEQY");
-        item.node_y = optional_name("YBRANCH");
-        hinge(true);
-        frames();
-        break;
-    }
+    SequenceCard card{.st = st, .item = item, .what = mnemonic};
+    sequence_card(*code).parse(card);
     return item;
 }
 

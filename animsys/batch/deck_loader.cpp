@@ -6,6 +6,7 @@
 // deck_loader_job.cpp.
 #include "animsys/batch/deck_loader.h"
 
+#include "animsys/batch/deck_sequences.h"
 #include "animsys/core/activity_table.h"
 #include "animsys/core/angle_table.h"
 #include "animsys/core/spic_array.h"
@@ -62,21 +63,6 @@ std::string block_text(std::uint32_t packed) {
 const char* curve_word(std::uint8_t kind) {
     static constexpr std::array<const char*, 5> words{"?", "TCC", "ACC", "RCC", "SCC"};
     return kind < words.size() ? words[kind] : "?";
-}
-
-// R-Q3's interpolation factor (SEED-DIGEST): IF > 0 inserts IF frames between each adjacent
-// pair; 0 or -1 none; -n takes every nth frame.
-int with_interpolation(int frames, int factor) {
-    if (frames <= 0) {
-        return 0;
-    }
-    if (factor > 0) {
-        return frames + factor * (frames - 1);
-    }
-    if (factor < -1) {
-        return (frames - factor - 1) / -factor;
-    }
-    return frames;
 }
 
 class Loader {
@@ -342,79 +328,40 @@ void Loader::check_angle_names(const Plan& p, const SequenceItem& q) {
 
 void Loader::check_sequence(Plan& p, const SequenceItem& q) {
     name_free(p);
-    auto seq = [&](const char* field, const std::string& name) {
-        return need(p, field, p.card, ItemRef{IndexId::seq, name, {}},
-                    {0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07, 0x08, 0x09, 0x0A, 0x0B, 0x0C, 0x0D,
-                     0x0E, 0x0F})
-            .frames;
-    };
-    auto spic = [&](const char* field, const std::string& name) {
-        need(p, field, p.card, ItemRef{IndexId::spic, name, {}});
-    };
-    auto set = [&](std::uint8_t kind) {
-        return need(p, "SET", p.card, ItemRef{IndexId::seqfs, q.frame_set, {}}, {kind}).frames;
-    };
-    auto angt = [&] {
-        return need(p, "ANGT", p.card, ItemRef{IndexId::angt, q.angle_table, {}}).keys;
-    };
-    int frames = 0;
-    switch (q.code) {
-    case SequenceCode::sa:
-        frames = with_interpolation(set(0x01), q.p);
-        break;
-    case SequenceCode::sl: {
-        need_pic(p, "FROM", q.pic, false);
-        const Known& to = need_pic(p, "TO", q.pic_to, false);
-        frames = q.p + 1 + (q.pic_to.is_upic ? 1 : to.frames);
-        break;
-    }
-    case SequenceCode::sm:
-        need_pic(p, "PIC", q.pic, true);
-        frames = 1;
-        break;
-    case SequenceCode::spss:
-        frames = with_interpolation(set(0x02), q.p);
-        if (!q.spic.empty()) {
-            spic("SPIC", q.spic);
+    // The loader's searches as the code's checks ask for them (deck_sequences.h).
+    class Referees final : public detail::SequenceReferees {
+    public:
+        Referees(Loader& l, Plan& p, const SequenceItem& q) : m_l(l), m_p(p), m_q(q) {}
+        int sequence(const char* field, const std::string& name) override {
+            return m_l
+                .need(m_p, field, m_p.card, ItemRef{IndexId::seq, name, {}},
+                      {0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07, 0x08, 0x09, 0x0A, 0x0B, 0x0C, 0x0D,
+                       0x0E, 0x0F})
+                .frames;
         }
-        break;
-    case SequenceCode::spst:
-    case SequenceCode::spsb:
-        if (q.code == SequenceCode::spsb) {
-            (void)set(0x02);
+        void spic(const char* field, const std::string& name) override {
+            m_l.need(m_p, field, m_p.card, ItemRef{IndexId::spic, name, {}});
         }
-        spic("SPIC", q.spic);
-        frames = with_interpolation(angt(), q.p);
-        check_angle_names(p, q);
-        break;
-    case SequenceCode::sss: {
-        const int base = seq("SEQ", q.sequence);
-        const int n0 = q.frames.n0 > 0 ? q.frames.n0 : 1;
-        const int nf = q.frames.nf > 0 ? std::min(q.frames.nf, base) : base;
-        frames = with_interpolation(std::max(nf - n0 + 1, 0) * std::max(q.frames.nc, 1), q.p);
-        break;
-    }
-    case SequenceCode::csn:
-    case SequenceCode::csc:
-    case SequenceCode::csv:
-        for (const std::string& name : q.names) {
-            frames += seq("SEQS", name);
+        int frame_set(std::uint8_t kind) override {
+            return m_l
+                .need(m_p, "SET", m_p.card, ItemRef{IndexId::seqfs, m_q.frame_set, {}}, {kind})
+                .frames;
         }
-        break;
-    case SequenceCode::ssap:
-    case SequenceCode::ssrp:
-        need_pic(p, "PIC", q.pic, true);
-        frames = seq("SEQ", q.sequence);
-        break;
-    case SequenceCode::ssrs:
-    case SequenceCode::ssas:
-        (void)seq("SEQY", q.sequence_y);
-        frames = seq("SEQ", q.sequence);
-        break;
-    case SequenceCode::ssdp:
-        frames = seq("SEQ", q.sequence);
-        break;
-    }
+        int angle_table() override {
+            return m_l.need(m_p, "ANGT", m_p.card, ItemRef{IndexId::angt, m_q.angle_table, {}})
+                .keys;
+        }
+        int picture(const char* field, const PicRef& pic, bool spic_ok) override {
+            return m_l.need_pic(m_p, field, pic, spic_ok).frames;
+        }
+        void angle_names() override { m_l.check_angle_names(m_p, m_q); }
+
+    private:
+        Loader& m_l;
+        Plan& m_p;
+        const SequenceItem& m_q;
+    } referees(*this, p, q);
+    const int frames = detail::sequence_card(q.code).check(referees, q);
     p.frames = std::clamp(frames, 0, 0xFFFF);
     remember(p, Known{.kind = static_cast<std::uint8_t>(q.code), .frames = p.frames});
 }

@@ -5,6 +5,7 @@
 // and its library form taken (item_bytes). This file sees only animsys/core; the libraries are
 // deck_loader.cpp's, since film_table.h and index_rows.h each define anim::LibraryAddress.
 #include "animsys/batch/deck_loader.h"
+#include "animsys/batch/deck_sequences.h"
 #include "animsys/core/activity_table.h"
 #include "animsys/core/angle_table.h"
 #include "animsys/core/control_curve.h"
@@ -33,15 +34,6 @@ std::uint16_t h_at(std::span<const std::uint8_t> bytes, std::size_t offset) {
     return get_u16(bytes, offset);
 }
 
-anim::PicName pic_name(const PicRef& pic) {
-    return pic.is_upic ? anim::PicName{pic.a, pic.b} : anim::PicName{pic.a, ""};
-}
-
-anim::SequenceRange frames_of(const FrameRange& f) {
-    return {static_cast<std::uint16_t>(f.n0), static_cast<std::uint16_t>(f.nf),
-            static_cast<std::uint16_t>(f.nc)};
-}
-
 anim::Envelope envelope_of(const Envelope& e) {
     return {e.dx.value, e.dy.value, e.dtheta.value, e.scale.value};
 }
@@ -58,46 +50,6 @@ anim::Continuation continuation_of(const ContinuationData& c) {
     out.tie_down_x = c.td_x ? c.td_x->value : 0.0;
     out.tie_down_y = c.td_y ? c.td_y->value : 0.0;
     return out;
-}
-
-anim::SequenceEntry entry_of(const SequenceItem& s) {
-    const auto code = static_cast<anim::SequenceCode>(s.code);
-    const anim::SequenceRange f = frames_of(s.frames);
-    const auto hinge = static_cast<std::uint16_t>(s.hinge);
-    switch (s.code) {
-    case SequenceCode::sa:
-        return anim::SequenceEntry::sa(s.name, s.frame_set, s.p);
-    case SequenceCode::sl:
-        return anim::SequenceEntry::sl(s.name, pic_name(s.pic), pic_name(s.pic_to), s.p);
-    case SequenceCode::sm:
-        return anim::SequenceEntry::sm(s.name, pic_name(s.pic));
-    case SequenceCode::spss:
-        return anim::SequenceEntry::spss(s.name, s.frame_set, s.spic, s.p);
-    case SequenceCode::spst:
-        return anim::SequenceEntry::spst(s.name, s.spic, s.angle_table, s.p);
-    case SequenceCode::spsb:
-        return anim::SequenceEntry::spsb(s.name, s.frame_set, s.spic, s.angle_table, s.p);
-    case SequenceCode::sss:
-        return anim::SequenceEntry::sss(s.name, s.sequence, f, s.p);
-    case SequenceCode::csn:
-    case SequenceCode::csc:
-    case SequenceCode::csv:
-        return anim::SequenceEntry::concatenation(code, s.name, s.names);
-    case SequenceCode::ssdp:
-        return anim::SequenceEntry::ssdp(s.name, s.sequence, s.node, f);
-    case SequenceCode::ssap:
-        return anim::SequenceEntry::ssap(s.name, s.sequence, s.node, pic_name(s.pic), f, hinge);
-    case SequenceCode::ssrp:
-        return anim::SequenceEntry::ssrp(s.name, s.sequence, s.node, pic_name(s.pic), f, s.node_y,
-                                         hinge, s.p);
-    case SequenceCode::ssrs:
-        return anim::SequenceEntry::ssrs(s.name, s.sequence, s.node, s.sequence_y, s.node_y, f,
-                                         hinge);
-    case SequenceCode::ssas:
-        return anim::SequenceEntry::ssas(s.name, s.sequence, s.node, s.sequence_y, s.node_y, f,
-                                         hinge);
-    }
-    throw emu::InputError("sequence " + s.name + ": unknown code");
 }
 
 } // namespace
@@ -247,7 +199,7 @@ ArrayHandle Builder::sequence_table() {
 }
 
 Built Builder::sequence(const SequenceItem& item) {
-    const anim::SequenceEntry entry = entry_of(item);
+    const anim::SequenceEntry entry = sequence_card(item.code).entry(item);
     const std::vector<std::uint8_t> encoded = encode(entry); // checks every field first
     anim::SequenceTable table(m_area, sequence_table());
     if (table.row_of(item.name) != 0) {

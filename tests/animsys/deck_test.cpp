@@ -781,7 +781,7 @@ TEST(Deck, RI6ShippedManWomanDeckParses) {
 
     ASSERT_EQ(deck.sequences.size(), 1U);
     EXPECT_EQ(deck.sequences[0].name, "RUN");
-    EXPECT_EQ(deck.sequences[0].code, SequenceCode::spst);
+    EXPECT_EQ(deck.sequences[0].code, SequenceCode::SPST);
     EXPECT_EQ(deck.sequences[0].spic, "MAN");
     EXPECT_EQ(deck.sequences[0].angle_table, "RUNA");
     EXPECT_EQ(deck.sequences[0].p, 3);
