@@ -14,7 +14,6 @@
 #include "emulator/core/error.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -102,7 +101,47 @@ private:
     void check_continuation(Plan& p, const ContinuationData& c, bool camera);
     std::uint16_t library_last_frame(const std::string& scene);
 
-    void build(Plan& p);
+    // One descriptor per kind of deck item: phase 1 (false: checked, built and filed with its
+    // scene), phase 2 and phase 3's store into its library (the listing fields filled).
+    struct ItemRole {
+        ItemKind kind;
+        bool (Loader::*plan)(Plan& p);
+        void (Loader::*build)(Plan& p);
+        IndexRow (Loader::*store)(Plan& p, StoredItem& out, Replace replace);
+    };
+    static const ItemRole& role_of(ItemKind kind);
+    bool plan_upic(Plan& p);
+    bool plan_spic(Plan& p);
+    bool plan_angle_table(Plan& p);
+    bool plan_sequence(Plan& p);
+    bool plan_curve(Plan& p);
+    bool plan_scene_table(Plan& p);
+    bool plan_scene(Plan& p);
+    bool plan_film(Plan& p);
+    void build_upic(Plan& p) { p.built = m_builder.upic(m_deck.upics[p.entry.index]); }
+    void build_spic(Plan& p) { p.built = m_builder.spic(m_deck.spics[p.entry.index]); }
+    void build_angle_table(Plan& p) {
+        p.built = m_builder.angle_table(m_deck.angle_tables[p.entry.index]);
+    }
+    void build_sequence(Plan& p) { p.built = m_builder.sequence(m_deck.sequences[p.entry.index]); }
+    void build_curve(Plan& p) { p.built = m_builder.curve(m_deck.curves[p.entry.index]); }
+    void build_scene(Plan& p);
+    void build_film(Plan& p) { p.built = m_builder.film(m_deck.films[p.entry.index], p.film); }
+    void build_with_scene(Plan&) {}
+    // The item and its index row (Libraries::store), with the listing's BYTES and WHERE.
+    IndexRow store(const Plan& p, StoredItem& out, Replace replace, std::uint8_t kind);
+    IndexRow store_upic(Plan& p, StoredItem& out, Replace replace);
+    IndexRow store_spic(Plan& p, StoredItem& out, Replace replace);
+    IndexRow store_angle_table(Plan& p, StoredItem& out, Replace replace);
+    IndexRow store_curve(Plan& p, StoredItem& out, Replace replace);
+    IndexRow store_sequence(Plan& p, StoredItem& out, Replace replace);
+    IndexRow store_scene(Plan& p, StoredItem& out, Replace replace);
+    IndexRow store_film(Plan& p, StoredItem& out, Replace replace);
+    IndexRow store_with_scene(Plan&, StoredItem&, Replace) { return {}; }
+
+    std::vector<Plan> check_deck();
+    void build_deck(std::vector<Plan>& plans);
+    void file_deck(std::vector<Plan>& plans);
     StoredItem file(Plan& p);
 
     emu::Supervisor& m_s;
@@ -472,44 +511,195 @@ void Loader::check_film(Plan& p, const FilmItem& f) {
     remember(p, Known{});
 }
 
-void Loader::build(Plan& p) {
-    const DeckEntry e = p.entry;
-    switch (e.kind) {
-    case ItemKind::upic:
-        p.built = m_builder.upic(m_deck.upics[e.index]);
-        break;
-    case ItemKind::spic:
-        p.built = m_builder.spic(m_deck.spics[e.index]);
-        break;
-    case ItemKind::angle_table:
-        p.built = m_builder.angle_table(m_deck.angle_tables[e.index]);
-        break;
-    case ItemKind::sequence:
-        p.built = m_builder.sequence(m_deck.sequences[e.index]);
-        break;
-    case ItemKind::curve:
-        p.built = m_builder.curve(m_deck.curves[e.index]);
-        break;
-    case ItemKind::scene: {
-        const std::string& name = m_deck.scenes[e.index].name;
-        const ActivityTableItem* act = nullptr;
-        const CameraTableItem* cam = nullptr;
-        for (const ActivityTableItem& t : m_deck.activity_tables) {
-            act = t.scene == name ? &t : act;
-        }
-        for (const CameraTableItem& t : m_deck.camera_tables) {
-            cam = t.scene == name ? &t : cam;
-        }
-        p.built = m_builder.scene(name, act, cam);
-        break;
+const Loader::ItemRole& Loader::role_of(ItemKind kind) {
+    using L = Loader;
+    static constexpr std::array<ItemRole, 9> roles{{
+        {ItemKind::upic, &L::plan_upic, &L::build_upic, &L::store_upic},
+        {ItemKind::spic, &L::plan_spic, &L::build_spic, &L::store_spic},
+        {ItemKind::angle_table, &L::plan_angle_table, &L::build_angle_table, &L::store_angle_table},
+        {ItemKind::sequence, &L::plan_sequence, &L::build_sequence, &L::store_sequence},
+        {ItemKind::activity_table, &L::plan_scene_table, &L::build_with_scene,
+         &L::store_with_scene},
+        {ItemKind::camera_table, &L::plan_scene_table, &L::build_with_scene, &L::store_with_scene},
+        {ItemKind::curve, &L::plan_curve, &L::build_curve, &L::store_curve},
+        {ItemKind::scene, &L::plan_scene, &L::build_scene, &L::store_scene},
+        {ItemKind::film, &L::plan_film, &L::build_film, &L::store_film},
+    }};
+    return *std::find_if(roles.begin(), roles.end(),
+                         [&](const ItemRole& r) { return r.kind == kind; });
+}
+
+bool Loader::plan_upic(Plan& p) {
+    const UpicItem& u = m_deck.upics[p.entry.index];
+    p.self = {IndexId::upic, u.a, u.b};
+    p.card = u.card;
+    p.what = "UPIC " + upic_text(u.a, u.b);
+    check_upic(p, u);
+    return true;
+}
+
+bool Loader::plan_spic(Plan& p) {
+    const SpicItem& s = m_deck.spics[p.entry.index];
+    p.self = {IndexId::spic, s.name, {}};
+    p.card = s.card;
+    p.what = "SPIC " + s.name;
+    check_spic(p, s);
+    return true;
+}
+
+bool Loader::plan_angle_table(Plan& p) {
+    const AngleTableItem& a = m_deck.angle_tables[p.entry.index];
+    p.self = {IndexId::angt, a.name, {}};
+    p.card = a.card;
+    p.what = "ANGT " + a.name;
+    name_free(p);
+    remember(p, Known{.keys = a.keys});
+    return true;
+}
+
+bool Loader::plan_sequence(Plan& p) {
+    const SequenceItem& q = m_deck.sequences[p.entry.index];
+    p.self = {IndexId::seq, q.name, {}};
+    p.card = q.card;
+    p.what = "SEQ " + q.name;
+    check_sequence(p, q);
+    return true;
+}
+
+bool Loader::plan_curve(Plan& p) {
+    const CurveItem& c = m_deck.curves[p.entry.index];
+    p.self = {IndexId::cc, c.name, {}};
+    p.card = c.card;
+    p.what = std::string(curve_word(static_cast<std::uint8_t>(c.kind))) + " " + c.name;
+    name_free(p);
+    remember(p, Known{.kind = static_cast<std::uint8_t>(c.kind)});
+    return true;
+}
+
+// An ACT or CAMERA table: its scene must be in the deck, which checks, builds and files it.
+bool Loader::plan_scene_table(Plan& p) {
+    const bool act = p.entry.kind == ItemKind::activity_table;
+    const std::size_t i = p.entry.index;
+    const std::string scene = act ? m_deck.activity_tables[i].scene : m_deck.camera_tables[i].scene;
+    const int card = act ? m_deck.activity_tables[i].card : m_deck.camera_tables[i].card;
+    if (std::none_of(m_deck.scenes.begin(), m_deck.scenes.end(),
+                     [&](const SceneItem& s) { return s.name == scene; })) {
+        throw emu::InputError("card " + std::to_string(card) + " (" + (act ? "ACT" : "CAMERA") +
+                              " SCENE=" + scene +
+                              ", SCENE): THE DECK HAS NO SCENE STATEMENT NAME=" + scene);
     }
-    case ItemKind::film:
-        p.built = m_builder.film(m_deck.films[e.index], p.film);
-        break;
-    case ItemKind::activity_table:
-    case ItemKind::camera_table:
-        break; // built with their scene
+    return false;
+}
+
+bool Loader::plan_scene(Plan& p) {
+    const SceneItem& s = m_deck.scenes[p.entry.index];
+    p.self = {IndexId::scn, s.name, {}};
+    p.card = s.card;
+    p.what = "SCENE " + s.name;
+    check_scene(p, s);
+    return true;
+}
+
+bool Loader::plan_film(Plan& p) {
+    const FilmItem& f = m_deck.films[p.entry.index];
+    p.self = {IndexId::flm, f.name, {}};
+    p.card = f.card;
+    p.what = "FILM " + f.name;
+    check_film(p, f);
+    return true;
+}
+
+void Loader::build_scene(Plan& p) {
+    const std::string& name = m_deck.scenes[p.entry.index].name;
+    const ActivityTableItem* act = nullptr;
+    const CameraTableItem* cam = nullptr;
+    for (const ActivityTableItem& t : m_deck.activity_tables) {
+        act = t.scene == name ? &t : act;
     }
+    for (const CameraTableItem& t : m_deck.camera_tables) {
+        cam = t.scene == name ? &t : cam;
+    }
+    p.built = m_builder.scene(name, act, cam);
+}
+
+IndexRow Loader::store(const Plan& p, StoredItem& out, Replace replace, std::uint8_t kind) {
+    const IndexRow row = m_lib.store(StoreRequest{.index = p.self.index,
+                                                  .kind = kind,
+                                                  .name = p.self.name,
+                                                  .name2 = p.self.name2,
+                                                  .specific = p.built.specific,
+                                                  .replace = replace},
+                                     p.built.bytes);
+    out.bytes = row.len;
+    out.where =
+        "BLOCK " + std::to_string(row.addr >> 16) + " OFFSET " + std::to_string(row.addr & 0xFFFF);
+    return row;
+}
+
+IndexRow Loader::store_upic(Plan& p, StoredItem& out, Replace replace) {
+    out.kind = "UPIC";
+    out.name = upic_text(p.self.name, p.self.name2);
+    out.library = library_dsname(LibraryId::upic);
+    return store(p, out, replace, 0x01);
+}
+
+IndexRow Loader::store_spic(Plan& p, StoredItem& out, Replace replace) {
+    out.kind = "SPIC";
+    out.library = library_dsname(LibraryId::spic);
+    return store(p, out, replace, 0x01);
+}
+
+IndexRow Loader::store_angle_table(Plan& p, StoredItem& out, Replace replace) {
+    out.kind = "ANGT";
+    out.library = library_dsname(LibraryId::angt);
+    return store(p, out, replace, 0x01);
+}
+
+IndexRow Loader::store_curve(Plan& p, StoredItem& out, Replace replace) {
+    const auto kind = static_cast<std::uint8_t>(m_deck.curves[p.entry.index].kind);
+    out.kind = curve_word(kind);
+    out.library = library_dsname(kind <= 0x02 ? LibraryId::tcc : LibraryId::rscc);
+    return store(p, out, replace, kind);
+}
+
+IndexRow Loader::store_sequence(Plan& p, StoredItem& out, Replace replace) {
+    const SequenceItem& q = m_deck.sequences[p.entry.index];
+    const detail::Built& b = p.built;
+    out.kind = "SEQ";
+    out.library = library_dsname(LibraryId::seq);
+    const IndexRow row =
+        m_lib.store_sequence(p.self.name, static_cast<std::uint8_t>(q.code), b.rows,
+                             static_cast<std::uint16_t>(p.frames), replace);
+    out.bytes = static_cast<std::uint32_t>(b.rows.size() * seq_row_bytes);
+    out.where = "ROW " + std::to_string(row.addr) + " (" + std::to_string(row.len) +
+                (row.len == 1 ? " ROW, " : " ROWS, ") + std::to_string(p.frames) + " FRAMES)";
+    out.sequence_row = b.sequence_row;
+    return row;
+}
+
+IndexRow Loader::store_scene(Plan& p, StoredItem& out, Replace replace) {
+    const detail::Built& b = p.built;
+    out.kind = "SCENE";
+    out.library = std::string(library_dsname(LibraryId::act)) + "+CIT";
+    const IndexRow row = m_lib.store_scene(p.self.name, SceneTables{b.bytes, b.bytes2, 0}, replace);
+    out.bytes = static_cast<std::uint32_t>(b.bytes.size() + b.bytes2.size());
+    out.where = "ACT " + block_text(row.addr) + " CIT " + block_text(row.len);
+    m_scene_addresses[p.self.name] = {row.addr, row.len};
+    return row;
+}
+
+// A film's rows get the SCN.INDEX addresses of the scenes this deck filed before it.
+IndexRow Loader::store_film(Plan& p, StoredItem& out, Replace replace) {
+    out.kind = "FILM";
+    out.library = library_dsname(LibraryId::scnt);
+    for (detail::FilmRow& r : p.film) {
+        if (const auto it = m_scene_addresses.find(r.scene); it != m_scene_addresses.end()) {
+            r.act = it->second.first;
+            r.cit = it->second.second;
+        }
+    }
+    p.built.bytes = m_builder.film_bytes(p.built.arrays.front().handle, p.film);
+    return store(p, out, replace, 0x01);
 }
 
 StoredItem Loader::file(Plan& p) {
@@ -530,7 +720,6 @@ StoredItem Loader::file(Plan& p) {
             raised.push_back(ref);
         }
     }
-    const Replace replace = p.replaces ? Replace::if_unused : Replace::no;
     struct TakeBack {
         Libraries& lib;
         const ItemRef& self;
@@ -549,81 +738,8 @@ StoredItem Loader::file(Plan& p) {
             }
         }
     } take_back{m_lib, p.self, raised};
-    const detail::Built& b = p.built;
-    IndexRow row;
-    auto store = [&](std::uint8_t kind) {
-        row = m_lib.store(StoreRequest{.index = p.self.index,
-                                       .kind = kind,
-                                       .name = p.self.name,
-                                       .name2 = p.self.name2,
-                                       .specific = b.specific,
-                                       .replace = replace},
-                          b.bytes);
-        out.bytes = row.len;
-        out.where = "BLOCK " + std::to_string(row.addr >> 16) + " OFFSET " +
-                    std::to_string(row.addr & 0xFFFF);
-    };
-    switch (p.entry.kind) {
-    case ItemKind::upic:
-        out.kind = "UPIC";
-        out.name = upic_text(p.self.name, p.self.name2);
-        out.library = library_dsname(LibraryId::upic);
-        store(0x01);
-        break;
-    case ItemKind::spic:
-        out.kind = "SPIC";
-        out.library = library_dsname(LibraryId::spic);
-        store(0x01);
-        break;
-    case ItemKind::angle_table:
-        out.kind = "ANGT";
-        out.library = library_dsname(LibraryId::angt);
-        store(0x01);
-        break;
-    case ItemKind::curve: {
-        const auto kind = static_cast<std::uint8_t>(m_deck.curves[p.entry.index].kind);
-        out.kind = curve_word(kind);
-        out.library = library_dsname(kind <= 0x02 ? LibraryId::tcc : LibraryId::rscc);
-        store(kind);
-        break;
-    }
-    case ItemKind::sequence: {
-        const SequenceItem& q = m_deck.sequences[p.entry.index];
-        out.kind = "SEQ";
-        out.library = library_dsname(LibraryId::seq);
-        row = m_lib.store_sequence(p.self.name, static_cast<std::uint8_t>(q.code), b.rows,
-                                   static_cast<std::uint16_t>(p.frames), replace);
-        out.bytes = static_cast<std::uint32_t>(b.rows.size() * seq_row_bytes);
-        out.where = "ROW " + std::to_string(row.addr) + " (" + std::to_string(row.len) +
-                    (row.len == 1 ? " ROW, " : " ROWS, ") + std::to_string(p.frames) + " FRAMES)";
-        out.sequence_row = b.sequence_row;
-        break;
-    }
-    case ItemKind::scene:
-        out.kind = "SCENE";
-        out.library = std::string(library_dsname(LibraryId::act)) + "+CIT";
-        row = m_lib.store_scene(p.self.name, SceneTables{b.bytes, b.bytes2, 0}, replace);
-        out.bytes = static_cast<std::uint32_t>(b.bytes.size() + b.bytes2.size());
-        out.where = "ACT " + block_text(row.addr) + " CIT " + block_text(row.len);
-        m_scene_addresses[p.self.name] = {row.addr, row.len};
-        break;
-    case ItemKind::film: {
-        out.kind = "FILM";
-        out.library = library_dsname(LibraryId::scnt);
-        for (detail::FilmRow& r : p.film) {
-            if (const auto it = m_scene_addresses.find(r.scene); it != m_scene_addresses.end()) {
-                r.act = it->second.first;
-                r.cit = it->second.second;
-            }
-        }
-        p.built.bytes = m_builder.film_bytes(b.arrays.front().handle, p.film);
-        store(0x01);
-        break;
-    }
-    case ItemKind::activity_table:
-    case ItemKind::camera_table:
-        break;
-    }
+    const Replace replace = p.replaces ? Replace::if_unused : Replace::no;
+    const IndexRow row = (this->*role_of(p.entry.kind).store)(p, out, replace);
     if (out.name.empty()) {
         out.name = p.self.name;
     }
@@ -638,106 +754,30 @@ StoredItem Loader::file(Plan& p) {
         out.refs.push_back(item_text(ref));
     }
     if (m_options.keep_in_core) {
-        out.arrays = b.arrays;
+        out.arrays = p.built.arrays;
     } else {
-        m_builder.release(b);
+        m_builder.release(p.built);
     }
     return out;
 }
 
-LoadReport Loader::run() {
-    const emu::Ticks cpu_start = m_s.cpu().total_ns();
-    const LibraryCounters c0 = m_lib.counters();
-    emu::Ticks t = m_s.now();
-
-    // Phase 1: check the whole deck; nothing is written.
+// Phase 1: check the whole deck; nothing is written.
+std::vector<Plan> Loader::check_deck() {
     std::vector<Plan> plans;
     for (const DeckEntry& e : m_deck.order) {
         Plan p{.entry = e};
-        switch (e.kind) {
-        case ItemKind::upic: {
-            const UpicItem& u = m_deck.upics[e.index];
-            p.self = {IndexId::upic, u.a, u.b};
-            p.card = u.card;
-            p.what = "UPIC " + upic_text(u.a, u.b);
-            check_upic(p, u);
-            break;
+        if ((this->*role_of(e.kind).plan)(p)) {
+            plans.push_back(std::move(p));
         }
-        case ItemKind::spic: {
-            const SpicItem& s = m_deck.spics[e.index];
-            p.self = {IndexId::spic, s.name, {}};
-            p.card = s.card;
-            p.what = "SPIC " + s.name;
-            check_spic(p, s);
-            break;
-        }
-        case ItemKind::angle_table: {
-            const AngleTableItem& a = m_deck.angle_tables[e.index];
-            p.self = {IndexId::angt, a.name, {}};
-            p.card = a.card;
-            p.what = "ANGT " + a.name;
-            name_free(p);
-            remember(p, Known{.keys = a.keys});
-            break;
-        }
-        case ItemKind::sequence: {
-            const SequenceItem& q = m_deck.sequences[e.index];
-            p.self = {IndexId::seq, q.name, {}};
-            p.card = q.card;
-            p.what = "SEQ " + q.name;
-            check_sequence(p, q);
-            break;
-        }
-        case ItemKind::curve: {
-            const CurveItem& c = m_deck.curves[e.index];
-            p.self = {IndexId::cc, c.name, {}};
-            p.card = c.card;
-            p.what = std::string(curve_word(static_cast<std::uint8_t>(c.kind))) + " " + c.name;
-            name_free(p);
-            remember(p, Known{.kind = static_cast<std::uint8_t>(c.kind)});
-            break;
-        }
-        case ItemKind::activity_table:
-        case ItemKind::camera_table: {
-            const bool act = e.kind == ItemKind::activity_table;
-            const std::string scene =
-                act ? m_deck.activity_tables[e.index].scene : m_deck.camera_tables[e.index].scene;
-            const int card =
-                act ? m_deck.activity_tables[e.index].card : m_deck.camera_tables[e.index].card;
-            if (std::none_of(m_deck.scenes.begin(), m_deck.scenes.end(),
-                             [&](const SceneItem& s) { return s.name == scene; })) {
-                throw emu::InputError("card " + std::to_string(card) + " (" +
-                                      (act ? "ACT" : "CAMERA") + " SCENE=" + scene +
-                                      ", SCENE): THE DECK HAS NO SCENE STATEMENT NAME=" + scene);
-            }
-            continue; // checked, built and filed with the scene
-        }
-        case ItemKind::scene: {
-            const SceneItem& s = m_deck.scenes[e.index];
-            p.self = {IndexId::scn, s.name, {}};
-            p.card = s.card;
-            p.what = "SCENE " + s.name;
-            check_scene(p, s);
-            break;
-        }
-        case ItemKind::film: {
-            const FilmItem& f = m_deck.films[e.index];
-            p.self = {IndexId::flm, f.name, {}};
-            p.card = f.card;
-            p.what = "FILM " + f.name;
-            check_film(p, f);
-            break;
-        }
-        }
-        plans.push_back(std::move(p));
     }
-    m_report.checking_ns = m_s.now() - t;
+    return plans;
+}
 
-    // Phase 2: build every item in core; on any refusal free what this load allocated.
-    t = m_s.now();
+// Phase 2: build every item in core; on any refusal free what this load allocated.
+void Loader::build_deck(std::vector<Plan>& plans) {
     for (Plan& p : plans) {
         try {
-            build(p);
+            (this->*role_of(p.entry.kind).build)(p);
         } catch (const CoreFullError& e) {
             m_builder.undo();
             throw emu::InputError("card " + std::to_string(p.card) + " (" + p.what +
@@ -749,10 +789,10 @@ LoadReport Loader::run() {
                                   "): " + e.what() + ": NOTHING IS STORED");
         }
     }
-    m_report.building_ns = m_s.now() - t;
+}
 
-    // Phase 3: file in deck order, each item with its references.
-    t = m_s.now();
+// Phase 3: file in deck order, each item with its references.
+void Loader::file_deck(std::vector<Plan>& plans) {
     for (Plan& p : plans) {
         try {
             m_report.items.push_back(file(p));
@@ -772,6 +812,19 @@ LoadReport Loader::run() {
                 m_report.items.size());
         }
     }
+}
+
+LoadReport Loader::run() {
+    const emu::Ticks cpu_start = m_s.cpu().total_ns();
+    const LibraryCounters c0 = m_lib.counters();
+    emu::Ticks t = m_s.now();
+    std::vector<Plan> plans = check_deck();
+    m_report.checking_ns = m_s.now() - t;
+    t = m_s.now();
+    build_deck(plans);
+    m_report.building_ns = m_s.now() - t;
+    t = m_s.now();
+    file_deck(plans);
     m_report.sequence_table = m_builder.finish(m_options.keep_in_core);
     m_report.filing_ns = m_s.now() - t;
 
@@ -784,59 +837,7 @@ LoadReport Loader::run() {
     return m_report;
 }
 
-std::string ms(emu::Ticks ns) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3f ms", static_cast<double>(ns) / 1e6);
-    return text;
-}
-
 } // namespace
-
-std::string StoredItem::line() const {
-    char text[160];
-    std::snprintf(text, sizeof text, "%-5s %-13s %6u  %-17s %-28s", kind.c_str(), name.c_str(),
-                  static_cast<unsigned>(bytes), library.c_str(), where.c_str());
-    std::string out = text;
-    std::string r;
-    for (const std::string& ref : refs) {
-        r += (r.empty() ? "" : ", ") + ref;
-    }
-    out += "REFS " + (r.empty() ? std::string("NONE") : r);
-    return out + (replaced ? " (REPLACED)" : "");
-}
-
-std::string LoadReport::listing() const {
-    char text[160];
-    std::snprintf(text, sizeof text, "%-5s %-13s %6s  %-17s %-28s%s\n", "KIND", "NAME", "BYTES",
-                  "LIBRARY", "BLOCK/OFFSET", "REFERS TO");
-    std::string out = text;
-    for (const StoredItem& item : items) {
-        out += item.line() + "\n";
-    }
-    return out;
-}
-
-std::string LoadReport::text() const {
-    std::string out = listing();
-    for (const std::string& note : notes) {
-        out += "NOTE " + note + "\n";
-    }
-    char line[160];
-    auto add = [&](const char* name, const std::string& value) {
-        std::snprintf(line, sizeof line, "  %-40s %s\n", name, value.c_str());
-        out += line;
-    };
-    add("items filed", std::to_string(items.size()));
-    add("checking (index searches, items read)", ms(checking_ns));
-    add("building in core", ms(building_ns));
-    add("filing (library and index writes)", ms(filing_ns));
-    add("CPU time charged (Model 44 cost model)", ms(cpu_ns));
-    add("index blocks read / written",
-        std::to_string(index_blocks_read) + " / " + std::to_string(index_blocks_written));
-    add("library blocks read / written",
-        std::to_string(library_blocks_read) + " / " + std::to_string(library_blocks_written));
-    return out;
-}
 
 LoadReport load_deck(emu::Installation& installation, ArrayArea& area, Libraries& libraries,
                      const Deck& deck, LoadOptions options) {

@@ -1,7 +1,8 @@
 // The R-I6 LOAD job as a 360 job (deck_loader.h): the cards read from the 2540 one Read CCW a
 // card, the deck loaded (load_deck), the listing printed on the 1403 through the supervisor,
 // with the LOAD overlay segment holding the buffers and CCWs, as emulator/jobs/list_job.cpp
-// does it (IBM 2540 and 1403 component descriptions: docs/devices-unit-record.md).
+// does it (IBM 2540 and 1403 component descriptions: docs/devices-unit-record.md). The
+// listing's lines (StoredItem, LoadReport) are made here too.
 #include "animsys/batch/deck_loader.h"
 #include "animsys/jobs/printer_listing.h"
 #include "emulator/core/error.h"
@@ -23,6 +24,52 @@ std::string ms(emu::Ticks ns) {
 }
 
 } // namespace
+
+std::string StoredItem::line() const {
+    char text[160];
+    std::snprintf(text, sizeof text, "%-5s %-13s %6u  %-17s %-28s", kind.c_str(), name.c_str(),
+                  static_cast<unsigned>(bytes), library.c_str(), where.c_str());
+    std::string out = text;
+    std::string r;
+    for (const std::string& ref : refs) {
+        r += (r.empty() ? "" : ", ") + ref;
+    }
+    out += "REFS " + (r.empty() ? std::string("NONE") : r);
+    return out + (replaced ? " (REPLACED)" : "");
+}
+
+std::string LoadReport::listing() const {
+    char text[160];
+    std::snprintf(text, sizeof text, "%-5s %-13s %6s  %-17s %-28s%s\n", "KIND", "NAME", "BYTES",
+                  "LIBRARY", "BLOCK/OFFSET", "REFERS TO");
+    std::string out = text;
+    for (const StoredItem& item : items) {
+        out += item.line() + "\n";
+    }
+    return out;
+}
+
+std::string LoadReport::text() const {
+    std::string out = listing();
+    for (const std::string& note : notes) {
+        out += "NOTE " + note + "\n";
+    }
+    char line[160];
+    auto add = [&](const char* name, const std::string& value) {
+        std::snprintf(line, sizeof line, "  %-40s %s\n", name, value.c_str());
+        out += line;
+    };
+    add("items filed", std::to_string(items.size()));
+    add("checking (index searches, items read)", ms(checking_ns));
+    add("building in core", ms(building_ns));
+    add("filing (library and index writes)", ms(filing_ns));
+    add("CPU time charged (Model 44 cost model)", ms(cpu_ns));
+    add("index blocks read / written",
+        std::to_string(index_blocks_read) + " / " + std::to_string(index_blocks_written));
+    add("library blocks read / written",
+        std::to_string(library_blocks_read) + " / " + std::to_string(library_blocks_written));
+    return out;
+}
 
 namespace {
 
