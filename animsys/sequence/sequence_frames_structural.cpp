@@ -63,11 +63,42 @@ void resolve_structural_base(State& s, std::size_t n, const SequenceEntry& e,
 
 namespace {
 
-// The edit of one frame; `base` is consumed (its arrays become the result's or are freed).
-Built edit_frame(State& s, Built& base, const std::string& x, Edit what, const Graft* graft,
-                 const std::string& who) {
-    ArrayArea& area = s.area;
-    const SpicArray t(area, *base.tree);
+// The edit of one frame, in steps: the new tree (base rows and graft rows), its B names
+// checked, the base's arrays kept or freed, the parts of the result, the grafts placed.
+class FrameEdit {
+public:
+    FrameEdit(State& s, const Built& base, const std::string& x, Edit what, const Graft* graft,
+              const std::string& who);
+    // `base` is consumed (its arrays become the result's or are freed).
+    Built run(Built& base);
+
+private:
+    int put_graft(int father);
+    void emit_tree();
+    void check_names() const;
+    void keep_base_parts(Built& base) const;
+    void make_parts(const Built& base, Built& out);
+    void place(const Built& out, int row) const;
+
+    State& m_s;
+    ArrayArea& m_area;
+    SpicArray m_t; // the base frame's tree
+    SpicNode m_x;
+    Edit m_what;
+    const Graft* m_graft;
+    const std::string& m_who;
+    std::set<int> m_skip;          // base rows that go
+    std::vector<int> m_graft_rows; // the graft's rows, its root first
+    std::optional<SpicArray> m_src_tree;
+    int m_hinge = 0;
+    std::optional<SpicArray> m_n;    // the new tree
+    std::map<int, int> m_from_base;  // new row -> base row
+    std::map<int, int> m_from_graft; // new row -> source row (0: the single UPIC)
+    std::vector<UpicArray> m_copies;
+    int m_graft_root = 0;
+};
+
+SpicNode node_x(const SpicArray& t, const std::string& x, Edit what, const std::string& who) {
     std::optional<SpicNode> xn = t.find(x);
     if (!xn) {
         throw emu::InputError(who + ": NODE " + x + " IS NOT IN THE FRAME'S SPIC");
@@ -76,161 +107,190 @@ Built edit_frame(State& s, Built& base, const std::string& x, Edit what, const G
         throw emu::InputError(who + ": NODE " + x +
                               " IS THE PRINCIPAL NODE; DELETING ITS BRANCH LEAVES NO PICTURE");
     }
-    std::set<int> skip;
-    if (what == Edit::delete_branch || what == Edit::replace_branch) {
-        const std::vector<int> rows = spic_ops::branch_rows(t, xn->row);
-        skip.insert(rows.begin(), rows.end());
-    }
-    // The graft's rows, its root first.
-    std::vector<int> graft_rows;
-    std::optional<SpicArray> src_tree;
-    if (graft && graft->root != 0) {
-        src_tree.emplace(area, *graft->source->tree);
-        graft_rows = graft->whole_branch ? spic_ops::branch_rows(*src_tree, graft->root)
-                                         : std::vector<int>{graft->root};
-    }
-    const int hinge = graft && graft->hinge != 0 ? graft->hinge : xn->hinge;
+    return *xn;
+}
 
-    SpicArray n = SpicArray::create(
-        area, s.temp_name(),
-        static_cast<std::uint16_t>(t.last_row() + static_cast<int>(graft_rows.size()) + 8));
-    std::map<int, int> from_base;  // new row -> base row
-    std::map<int, int> from_graft; // new row -> source row (0: the single UPIC)
-    std::vector<UpicArray> copies;
-    int graft_root = 0;
+FrameEdit::FrameEdit(State& s, const Built& base, const std::string& x, Edit what,
+                     const Graft* graft, const std::string& who)
+    : m_s(s), m_area(s.area), m_t(s.area, *base.tree), m_x(node_x(m_t, x, what, who)), m_what(what),
+      m_graft(graft), m_who(who) {
+    if (what == Edit::delete_branch || what == Edit::replace_branch) {
+        const std::vector<int> rows = spic_ops::branch_rows(m_t, m_x.row);
+        m_skip.insert(rows.begin(), rows.end());
+    }
+    if (graft && graft->root != 0) {
+        m_src_tree.emplace(m_area, *graft->source->tree);
+        m_graft_rows = graft->whole_branch ? spic_ops::branch_rows(*m_src_tree, graft->root)
+                                           : std::vector<int>{graft->root};
+    }
+    m_hinge = graft && graft->hinge != 0 ? graft->hinge : m_x.hinge;
+}
+
+int FrameEdit::put_graft(int father) {
+    SpicArray& n = *m_n;
+    if (!m_src_tree) {
+        m_graft_root =
+            emit(n, father, m_graft->upic.b, m_graft->upic.a, SpicRowKind::upic, m_hinge);
+        m_from_graft[m_graft_root] = 0;
+        return m_graft_root;
+    }
+    std::map<int, int> gm;
+    for (const int r : m_graft_rows) {
+        const SpicNode g = m_src_tree->node(r);
+        const bool root = r == m_graft->root;
+        const int row = emit(n, root ? father : gm.at(g.father), g.name, g.a_name, g.kind,
+                             root ? m_hinge : g.hinge);
+        gm[r] = row;
+        m_from_graft[row] = r;
+    }
+    m_graft_root = gm.at(m_graft->root);
+    return m_graft_root;
+}
+
+// The base's rows in order, X replaced or its branch skipped, the graft put in.
+void FrameEdit::emit_tree() {
+    std::map<int, int> m; // base row -> new row
+    for (const SpicNode& b : m_t.nodes()) {
+        const bool replaced =
+            b.row == m_x.row && (m_what == Edit::replace_node || m_what == Edit::replace_branch);
+        if (m_skip.count(b.row) != 0 && !replaced) {
+            continue;
+        }
+        const int father = b.father == 0 ? 0 : m.at(b.father);
+        if (replaced) {
+            m[b.row] = put_graft(father);
+            continue;
+        }
+        const int row = emit(*m_n, father, b.name, b.a_name, b.kind, b.hinge);
+        m[b.row] = row;
+        m_from_base[row] = b.row;
+    }
+    if (m_what == Edit::add_son) {
+        (void)put_graft(m.at(m_x.row)); // the youngest son of X
+    }
+}
+
+// The arrays of a frame are named by B: B names must differ.
+void FrameEdit::check_names() const {
+    std::set<std::string> names;
+    for (const SpicNode& v : m_n->nodes()) {
+        if (upic_node(v.kind) && !names.insert(v.name).second) {
+            throw emu::InputError(m_who + ": SUB-PICTURE " + v.name +
+                                  " WOULD BE IN THE FRAME TWICE");
+        }
+    }
+}
+
+// The base frame's arrays that stay; the others go before the copies are made.
+void FrameEdit::keep_base_parts(Built& base) const {
+    CompletedPicture kept{.name = base.picture.name, .frame = base.picture.frame, .parts = {}};
+    for (const PicturePart& p : base.picture.parts) {
+        const auto stays = std::find_if(m_from_base.begin(), m_from_base.end(), [&](const auto& r) {
+            return m_t.node(r.second).name == p.b;
+        });
+        if (stays != m_from_base.end()) {
+            kept.parts.push_back(p);
+        } else {
+            m_area.free(p.handle);
+        }
+    }
+    base.picture.parts = kept.parts;
+}
+
+// The result's parts in the new tree's order: the base's own arrays, copies of the graft's.
+void FrameEdit::make_parts(const Built& base, Built& out) {
+    for (const SpicNode& v : m_n->nodes()) {
+        if (!upic_node(v.kind)) {
+            continue;
+        }
+        if (const auto g = m_from_graft.find(v.row); g != m_from_graft.end()) {
+            const PicturePart* src = g->second == 0 ? &m_graft->source->picture.parts.at(0)
+                                                    : part_of(m_graft->source->picture, v.name);
+            if (!src) {
+                throw emu::InputError(m_who + ": SUB-PICTURE " + v.name +
+                                      " HAS NO ARRAY IN THE FRAME IT IS TAKEN FROM");
+            }
+            m_copies.push_back(
+                UpicArray::copy(m_area, UpicArray(m_area, src->handle),
+                                {.a = out.picture.name, .b = v.name, .frame = out.picture.frame}));
+            out.picture.parts.push_back({v.row, v.name, m_copies.back().handle()});
+        } else {
+            const PicturePart* p = part_of(base.picture, v.name);
+            out.picture.parts.push_back({v.row, v.name, p->handle});
+        }
+    }
+}
+
+// Fig 3.17: the branch of `row` moved so that its pivot lies on its hinge.
+void FrameEdit::place(const Built& out, int row) const {
+    const SpicArray& n = *m_n;
+    const int owner = spic_ops::hinge_owner(n, row);
+    const SpicNode v = n.node(row);
+    const PicturePart* vp = part_of(out.picture, v.name);
+    if (!vp) {
+        return; // a label: its sons are placed on their own hinges
+    }
+    const PicturePart* op = part_of(out.picture, n.node(owner).name);
+    const UpicArray o(m_area, op->handle);
+    if (v.hinge < 2 || v.hinge > o.hinges_used() + 1) {
+        throw emu::InputError(m_who + ": HINGE " + std::to_string(v.hinge) + " OF " + v.name +
+                              " IS NOT A HINGE OF " + op->b + " (ROWS 2-" +
+                              std::to_string(o.hinges_used() + 1) + ")");
+    }
+    const UpicPoint h = o.point(v.hinge);
+    const UpicPoint p = UpicArray(m_area, vp->handle).point(UpicArray::pivot_row);
+    for (const int r : spic_ops::branch_rows(n, row)) {
+        if (const PicturePart* q = part_of(out.picture, n.node(r).name)) {
+            UpicArray u(m_area, q->handle);
+            upic_ops::translate(u, h.x - p.x, h.y - p.y);
+        }
+    }
+}
+
+Built FrameEdit::run(Built& base) {
+    m_n = SpicArray::create(
+        m_area, m_s.temp_name(),
+        static_cast<std::uint16_t>(m_t.last_row() + static_cast<int>(m_graft_rows.size()) + 8));
     try {
-        std::map<int, int> m; // base row -> new row
-        auto put_graft = [&](int father) {
-            if (!src_tree) {
-                graft_root =
-                    emit(n, father, graft->upic.b, graft->upic.a, SpicRowKind::upic, hinge);
-                from_graft[graft_root] = 0;
-                return graft_root;
-            }
-            std::map<int, int> gm;
-            for (const int r : graft_rows) {
-                const SpicNode g = src_tree->node(r);
-                const bool root = r == graft->root;
-                const int row = emit(n, root ? father : gm.at(g.father), g.name, g.a_name, g.kind,
-                                     root ? hinge : g.hinge);
-                gm[r] = row;
-                from_graft[row] = r;
-            }
-            graft_root = gm.at(graft->root);
-            return graft_root;
-        };
-        for (const SpicNode& b : t.nodes()) {
-            const bool replaced =
-                b.row == xn->row && (what == Edit::replace_node || what == Edit::replace_branch);
-            if (skip.count(b.row) != 0 && !replaced) {
-                continue;
-            }
-            const int father = b.father == 0 ? 0 : m.at(b.father);
-            if (replaced) {
-                m[b.row] = put_graft(father);
-                continue;
-            }
-            const int row = emit(n, father, b.name, b.a_name, b.kind, b.hinge);
-            m[b.row] = row;
-            from_base[row] = b.row;
-        }
-        if (what == Edit::add_son) {
-            (void)put_graft(m.at(xn->row)); // the youngest son of X
-        }
-        // The arrays of a frame are named by B: B names must differ.
-        std::set<std::string> names;
-        for (const SpicNode& v : n.nodes()) {
-            if (upic_node(v.kind) && !names.insert(v.name).second) {
-                throw emu::InputError(who + ": SUB-PICTURE " + v.name +
-                                      " WOULD BE IN THE FRAME TWICE");
-            }
-        }
-        // The base frame's arrays that stay; the others go before the copies are made.
-        CompletedPicture kept{.name = base.picture.name, .frame = base.picture.frame, .parts = {}};
-        for (const PicturePart& p : base.picture.parts) {
-            const auto stays = std::find_if(from_base.begin(), from_base.end(), [&](const auto& r) {
-                return t.node(r.second).name == p.b;
-            });
-            if (stays != from_base.end()) {
-                kept.parts.push_back(p);
-            } else {
-                area.free(p.handle);
-            }
-        }
-        base.picture.parts = kept.parts;
+        emit_tree();
+        check_names();
+        keep_base_parts(base);
         Built out;
         out.picture = {.name = base.picture.name, .frame = base.picture.frame, .parts = {}};
-        for (const SpicNode& v : n.nodes()) {
-            if (!upic_node(v.kind)) {
-                continue;
-            }
-            if (const auto g = from_graft.find(v.row); g != from_graft.end()) {
-                const PicturePart* src = g->second == 0 ? &graft->source->picture.parts.at(0)
-                                                        : part_of(graft->source->picture, v.name);
-                if (!src) {
-                    throw emu::InputError(who + ": SUB-PICTURE " + v.name +
-                                          " HAS NO ARRAY IN THE FRAME IT IS TAKEN FROM");
-                }
-                copies.push_back(UpicArray::copy(
-                    area, UpicArray(area, src->handle),
-                    {.a = out.picture.name, .b = v.name, .frame = out.picture.frame}));
-                out.picture.parts.push_back({v.row, v.name, copies.back().handle()});
-            } else {
-                const PicturePart* p = part_of(base.picture, v.name);
-                out.picture.parts.push_back({v.row, v.name, p->handle});
+        make_parts(base, out);
+        // The graft's root pivot onto its hinge; for a node replaced alone, X's sons onto the
+        // replacement's hinges (their HFN kept).
+        if (m_graft_root != 0 && m_graft_root != SpicArray::principal_row) {
+            place(out, m_graft_root);
+        }
+        if (m_what == Edit::replace_node) {
+            for (const SpicNode& son : m_n->sons(m_graft_root)) {
+                place(out, son.row);
             }
         }
-        // Fig 3.17: the graft's root pivot onto its hinge; for a node replaced alone, X's sons
-        // onto the replacement's hinges (their HFN kept).
-        auto place = [&](int row, const std::vector<int>& moved) {
-            const int owner = spic_ops::hinge_owner(n, row);
-            const SpicNode v = n.node(row);
-            const PicturePart* vp = part_of(out.picture, v.name);
-            if (!vp) {
-                return; // a label: its sons are placed on their own hinges
-            }
-            const PicturePart* op = part_of(out.picture, n.node(owner).name);
-            const UpicArray o(area, op->handle);
-            if (v.hinge < 2 || v.hinge > o.hinges_used() + 1) {
-                throw emu::InputError(who + ": HINGE " + std::to_string(v.hinge) + " OF " + v.name +
-                                      " IS NOT A HINGE OF " + op->b + " (ROWS 2-" +
-                                      std::to_string(o.hinges_used() + 1) + ")");
-            }
-            const UpicPoint h = o.point(v.hinge);
-            const UpicPoint p = UpicArray(area, vp->handle).point(UpicArray::pivot_row);
-            for (const int r : moved) {
-                if (const PicturePart* q = part_of(out.picture, n.node(r).name)) {
-                    UpicArray u(area, q->handle);
-                    upic_ops::translate(u, h.x - p.x, h.y - p.y);
-                }
-            }
-        };
-        if (graft_root != 0 && graft_root != SpicArray::principal_row) {
-            place(graft_root, spic_ops::branch_rows(n, graft_root));
-        }
-        if (what == Edit::replace_node) {
-            for (const SpicNode& son : n.sons(graft_root)) {
-                place(son.row, spic_ops::branch_rows(n, son.row));
-            }
-        }
-        out.tree = n.handle();
+        out.tree = m_n->handle();
         out.own_tree = true;
         out.ignored = base.ignored;
         out.points = base.points;
         if (base.own_tree) {
-            SpicArray(area, *base.tree).free_arrays();
+            SpicArray(m_area, *base.tree).free_arrays();
         }
         base.tree.reset();
         base.own_tree = false;
         base.picture.parts.clear(); // now the result's
         return out;
     } catch (...) {
-        for (const UpicArray& c : copies) {
-            area.free(c.handle());
+        for (const UpicArray& c : m_copies) {
+            m_area.free(c.handle());
         }
-        n.free_arrays();
+        m_n->free_arrays();
         throw;
     }
+}
+
+Built edit_frame(State& s, Built& base, const std::string& x, Edit what, const Graft* graft,
+                 const std::string& who) {
+    return FrameEdit(s, base, x, what, graft, who).run(base);
 }
 
 } // namespace
