@@ -131,11 +131,123 @@ Card card_from_image(int number, std::span<const std::uint8_t, 80> ebcdic) {
     return Card{.number = number, .text = emu::ebcdic_to_latin1(ebcdic)};
 }
 
+namespace {
+
+// One name space a kind of item (a name once in the deck).
+struct DeckNames {
+    NameSpace upics{"UPIC"}, spics{"SPIC"}, angle_tables{"ANGLE TABLE"}, sequences{"SEQUENCE"},
+        curves{"CONTROL CURVE"}, scenes{"SCENE"}, films{"FILM"}, activity_tables{"ACT FOR SCENE"},
+        camera_tables{"CAMERA FOR SCENE"};
+};
+
+// The card that opens a statement: 80 columns, after no END, not blank, a known keyword.
+void check_statement_card(const Card& card, bool ended) {
+    if (ended) {
+        fail(card, 1, last_data_column, "", "A CARD FOLLOWS THE END STATEMENT");
+    }
+    if (blank(card, 1, last_data_column)) {
+        fail(card, 1, last_data_column, "", "A BLANK CARD (A ZERO IS PUNCHED AS 0)");
+    }
+    const std::string word = statement_word(card);
+    if (!is_keyword(word)) {
+        fail(card, 1, 8, "KEYWORD",
+             word.empty() ? "A CONTROL STATEMENT IS EXPECTED: A KEYWORD IN COLUMNS 1-8"
+                          : "UNKNOWN KEYWORD " + word);
+    }
+}
+
+// The data cards: every card up to the next control statement (comments skipped).
+std::vector<const Card*> data_cards(std::span<const Card> cards, std::size_t& i,
+                                    const Statement& st) {
+    std::vector<const Card*> data;
+    while (i < cards.size() && !is_keyword(statement_word(cards[i]))) {
+        const Card& d = cards[i++];
+        if (is_comment(d)) {
+            continue;
+        }
+        if (d.text.size() > card_columns) {
+            fail(d, 81, static_cast<int>(d.text.size()), "", "A CARD HAS 80 COLUMNS");
+        }
+        if (blank(d, 1, last_data_column)) {
+            fail(d, 1, last_data_column, "", "A BLANK CARD (A ZERO IS PUNCHED AS 0)");
+        }
+        if (looks_like_statement(d)) {
+            fail(d, 1, 8, "KEYWORD", "UNKNOWN KEYWORD " + statement_word(d));
+        }
+        data.push_back(&d);
+    }
+    const bool takes_data =
+        st.keyword != "SEQ" && st.keyword != "SCENE" && st.keyword != "FILM" && st.keyword != "END";
+    if (!takes_data && !data.empty()) {
+        // A card that looked like a statement was refused above as an unknown keyword.
+        fail(*data.front(), 1, 8, "KEYWORD", st.keyword + " TAKES NO DATA CARDS");
+    }
+    return data;
+}
+
+// The item of one statement (not END) into the deck, its name checked.
+template <typename Item>
+void add_item(Deck& deck, std::vector<Item>& items, ItemKind kind, NameSpace& names,
+              const std::string& name, const Statement& st, const char* field, Item item) {
+    names.add(name, st, field);
+    deck.order.push_back({.kind = kind, .index = items.size()});
+    items.push_back(std::move(item));
+}
+
+void add_statement(Deck& deck, DeckNames& n, const Statement& st, DataCards data) {
+    const std::string& k = st.keyword;
+    if (k == "UPIC") {
+        UpicItem item = parse_upic(st, data);
+        const std::string name = item.a + "." + item.b;
+        add_item(deck, deck.upics, ItemKind::upic, n.upics, name, st, "NAME", std::move(item));
+    } else if (k == "SPIC") {
+        SpicItem item = parse_spic(st, data);
+        const std::string name = item.name;
+        add_item(deck, deck.spics, ItemKind::spic, n.spics, name, st, "NAME", std::move(item));
+    } else if (k == "ANGT") {
+        AngleTableItem item = parse_angle_table(st, data);
+        const std::string name = item.name;
+        add_item(deck, deck.angle_tables, ItemKind::angle_table, n.angle_tables, name, st, "NAME",
+                 std::move(item));
+    } else if (k == "SEQ") {
+        SequenceItem item = parse_sequence(st);
+        const std::string name = item.name;
+        add_item(deck, deck.sequences, ItemKind::sequence, n.sequences, name, st, "NAME",
+                 std::move(item));
+    } else if (k == "ACT") {
+        ActivityTableItem item = parse_activity_table(st, data);
+        const std::string name = item.scene;
+        add_item(deck, deck.activity_tables, ItemKind::activity_table, n.activity_tables, name, st,
+                 "SCENE", std::move(item));
+    } else if (k == "CAMERA") {
+        CameraTableItem item = parse_camera_table(st, data);
+        const std::string name = item.scene;
+        add_item(deck, deck.camera_tables, ItemKind::camera_table, n.camera_tables, name, st,
+                 "SCENE", std::move(item));
+    } else if (k == "TCC" || k == "ACC" || k == "RCC" || k == "SCC") {
+        const CurveKind kind = k == "TCC"   ? CurveKind::tcc
+                               : k == "ACC" ? CurveKind::acc
+                               : k == "RCC" ? CurveKind::rcc
+                                            : CurveKind::scc;
+        CurveItem item = parse_curve(st, kind, data);
+        const std::string name = item.name;
+        add_item(deck, deck.curves, ItemKind::curve, n.curves, name, st, "NAME", std::move(item));
+    } else if (k == "SCENE") {
+        SceneItem item = parse_scene(st);
+        const std::string name = item.name;
+        add_item(deck, deck.scenes, ItemKind::scene, n.scenes, name, st, "NAME", std::move(item));
+    } else if (k == "FILM") {
+        FilmItem item = parse_film(st);
+        const std::string name = item.name;
+        add_item(deck, deck.films, ItemKind::film, n.films, name, st, "NAME", std::move(item));
+    }
+}
+
+} // namespace
+
 Deck parse_deck(std::span<const Card> cards) {
     Deck deck;
-    NameSpace upics("UPIC"), spics("SPIC"), angle_tables("ANGLE TABLE"), sequences("SEQUENCE"),
-        curves("CONTROL CURVE"), scenes("SCENE"), films("FILM"), activity_tables("ACT FOR SCENE"),
-        camera_tables("CAMERA FOR SCENE");
+    DeckNames names;
     bool ended = false;
     std::size_t i = 0;
     while (i < cards.size()) {
@@ -147,100 +259,15 @@ Deck parse_deck(std::span<const Card> cards) {
             ++i;
             continue;
         }
-        if (ended) {
-            fail(card, 1, last_data_column, "", "A CARD FOLLOWS THE END STATEMENT");
-        }
-        if (blank(card, 1, last_data_column)) {
-            fail(card, 1, last_data_column, "", "A BLANK CARD (A ZERO IS PUNCHED AS 0)");
-        }
-        const std::string word = statement_word(card);
-        if (!is_keyword(word)) {
-            fail(card, 1, 8, "KEYWORD",
-                 word.empty() ? "A CONTROL STATEMENT IS EXPECTED: A KEYWORD IN COLUMNS 1-8"
-                              : "UNKNOWN KEYWORD " + word);
-        }
+        check_statement_card(card, ended);
         const Statement st = read_statement(cards, i);
-        // The data cards: every card up to the next control statement (comments skipped).
-        std::vector<const Card*> data;
-        while (i < cards.size() && !is_keyword(statement_word(cards[i]))) {
-            const Card& d = cards[i++];
-            if (is_comment(d)) {
-                continue;
-            }
-            if (d.text.size() > card_columns) {
-                fail(d, 81, static_cast<int>(d.text.size()), "", "A CARD HAS 80 COLUMNS");
-            }
-            if (blank(d, 1, last_data_column)) {
-                fail(d, 1, last_data_column, "", "A BLANK CARD (A ZERO IS PUNCHED AS 0)");
-            }
-            if (looks_like_statement(d)) {
-                fail(d, 1, 8, "KEYWORD", "UNKNOWN KEYWORD " + statement_word(d));
-            }
-            data.push_back(&d);
-        }
-        const bool takes_data = st.keyword != "SEQ" && st.keyword != "SCENE" &&
-                                st.keyword != "FILM" && st.keyword != "END";
-        if (!takes_data && !data.empty()) {
-            // A card that looked like a statement was refused above as an unknown keyword.
-            fail(*data.front(), 1, 8, "KEYWORD", st.keyword + " TAKES NO DATA CARDS");
-        }
-        const auto add = [&deck](ItemKind kind, std::size_t index) {
-            deck.order.push_back({.kind = kind, .index = index});
-        };
-        const std::string& k = st.keyword;
-        if (k == "UPIC") {
-            UpicItem item = parse_upic(st, data);
-            upics.add(item.a + "." + item.b, st, "NAME");
-            add(ItemKind::upic, deck.upics.size());
-            deck.upics.push_back(std::move(item));
-        } else if (k == "SPIC") {
-            SpicItem item = parse_spic(st, data);
-            spics.add(item.name, st, "NAME");
-            add(ItemKind::spic, deck.spics.size());
-            deck.spics.push_back(std::move(item));
-        } else if (k == "ANGT") {
-            AngleTableItem item = parse_angle_table(st, data);
-            angle_tables.add(item.name, st, "NAME");
-            add(ItemKind::angle_table, deck.angle_tables.size());
-            deck.angle_tables.push_back(std::move(item));
-        } else if (k == "SEQ") {
-            SequenceItem item = parse_sequence(st);
-            sequences.add(item.name, st, "NAME");
-            add(ItemKind::sequence, deck.sequences.size());
-            deck.sequences.push_back(std::move(item));
-        } else if (k == "ACT") {
-            ActivityTableItem item = parse_activity_table(st, data);
-            activity_tables.add(item.scene, st, "SCENE");
-            add(ItemKind::activity_table, deck.activity_tables.size());
-            deck.activity_tables.push_back(std::move(item));
-        } else if (k == "CAMERA") {
-            CameraTableItem item = parse_camera_table(st, data);
-            camera_tables.add(item.scene, st, "SCENE");
-            add(ItemKind::camera_table, deck.camera_tables.size());
-            deck.camera_tables.push_back(std::move(item));
-        } else if (k == "TCC" || k == "ACC" || k == "RCC" || k == "SCC") {
-            const CurveKind kind = k == "TCC"   ? CurveKind::tcc
-                                   : k == "ACC" ? CurveKind::acc
-                                   : k == "RCC" ? CurveKind::rcc
-                                                : CurveKind::scc;
-            CurveItem item = parse_curve(st, kind, data);
-            curves.add(item.name, st, "NAME");
-            add(ItemKind::curve, deck.curves.size());
-            deck.curves.push_back(std::move(item));
-        } else if (k == "SCENE") {
-            SceneItem item = parse_scene(st);
-            scenes.add(item.name, st, "NAME");
-            add(ItemKind::scene, deck.scenes.size());
-            deck.scenes.push_back(std::move(item));
-        } else if (k == "FILM") {
-            FilmItem item = parse_film(st);
-            films.add(item.name, st, "NAME");
-            add(ItemKind::film, deck.films.size());
-            deck.films.push_back(std::move(item));
-        } else { // END
+        const std::vector<const Card*> data = data_cards(cards, i, st);
+        if (st.keyword == "END") {
             st.allow_only({}, "END");
             ended = true;
             deck.cards = card.number;
+        } else {
+            add_statement(deck, names, st, data);
         }
     }
     if (!ended) {

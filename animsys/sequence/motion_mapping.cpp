@@ -39,28 +39,28 @@ std::string MotionMapping::text() const {
            " NO ROW MOVES: " + joined(unmoved_nodes) + "\n";
 }
 
-MotionMapping map_motion(ArrayArea& area, Libraries& libraries, std::string_view source,
-                         std::string_view target_spic, std::string_view new_name) {
-    MotionMapping m;
-    m.source = std::string(source);
-    m.target_spic = std::string(target_spic);
-    m.sequence = std::string(new_name);
-    // A bad or long name is refused before anything is read.
-    for (const std::string_view name : {source, target_spic, new_name}) {
+namespace {
+
+[[noreturn]] void refuse(const MotionMapping& m, const std::string& why) {
+    throw emu::InputError("MAP " + m.source + " ONTO " + m.target_spic + ": " + why);
+}
+
+// The names, the source (an SPST or SPSB: its angle table), the new name and the target SPIC
+// checked before anything is read into core. Returns the source's entry.
+SequenceEntry checked_source(Libraries& libraries, MotionMapping& m) {
+    for (const std::string& name : {m.source, m.target_spic, m.sequence}) {
         try {
             (void)c6_name(name);
         } catch (const ArrayError& e) {
-            throw emu::InputError("MAP " + m.source + " ONTO " + m.target_spic + ": " + e.what());
+            refuse(m, e.what());
         }
     }
     const auto source_row = libraries.find(IndexId::seq, m.source);
     if (!source_row) {
-        throw emu::InputError("MAP " + m.source + " ONTO " + m.target_spic + ": SEQUENCE " +
-                              m.source + " IS NOT IN THE LIBRARY");
+        refuse(m, "SEQUENCE " + m.source + " IS NOT IN THE LIBRARY");
     }
     if (libraries.find(IndexId::seq, m.sequence)) {
-        throw emu::InputError("MAP " + m.source + " ONTO " + m.target_spic + ": SEQUENCE " +
-                              m.sequence + " IS ALREADY IN THE LIBRARY");
+        refuse(m, "SEQUENCE " + m.sequence + " IS ALREADY IN THE LIBRARY");
     }
     const SequenceEntry from = entry_of(libraries, m.source);
     int angle_slot = 0;
@@ -69,49 +69,55 @@ MotionMapping map_motion(ArrayArea& area, Libraries& libraries, std::string_view
     } else if (from.code == SequenceCode::SPSB) {
         angle_slot = 3;
     } else {
-        throw emu::InputError("MAP " + m.source + " ONTO " + m.target_spic + ": SEQUENCE " +
-                              m.source + " IS " + std::string(sequence_mnemonic(from.code)) +
-                              ", WITH NO ANGLE TABLE TO MAP; MEASURE ONE FROM IT FIRST (R-Q5)");
+        refuse(m, "SEQUENCE " + m.source + " IS " + std::string(sequence_mnemonic(from.code)) +
+                      ", WITH NO ANGLE TABLE TO MAP; MEASURE ONE FROM IT FIRST (R-Q5)");
     }
     m.angle_table = from.name_at(angle_slot);
     m.frames = static_cast<std::uint16_t>(source_row->specific[0] << 8 | source_row->specific[1]);
     const auto spic_row = libraries.find(IndexId::spic, m.target_spic);
     if (!spic_row || spic_row->kind != 0x01) {
-        throw emu::InputError("MAP " + m.source + " ONTO " + m.target_spic + ": SPIC " +
-                              m.target_spic + " IS NOT IN THE LIBRARY");
+        refuse(m, "SPIC " + m.target_spic + " IS NOT IN THE LIBRARY");
     }
+    return from;
+}
 
-    // The names, compared in core; the arrays are freed again whatever happens.
+// The SPIC's sub-picture names, read in core; the arrays are freed again whatever happens.
+std::vector<std::string> node_names(ArrayArea& area, Libraries& libraries,
+                                    const std::string& name) {
     std::vector<std::string> nodes;
-    {
-        SpicArray spic =
-            SpicArray::load(area, m.target_spic, libraries.fetch(IndexId::spic, m.target_spic));
-        struct Freed {
-            SpicArray& spic;
-            ~Freed() { spic.free_arrays(); }
-        } freed{spic};
-        for (const SpicNode& n : spic.nodes()) {
-            if (n.kind == SpicRowKind::upic || n.kind == SpicRowKind::frame_set) {
-                nodes.push_back(n.name);
-            }
+    SpicArray spic = SpicArray::load(area, name, libraries.fetch(IndexId::spic, name));
+    struct Freed {
+        SpicArray& spic;
+        ~Freed() { spic.free_arrays(); }
+    } freed{spic};
+    for (const SpicNode& n : spic.nodes()) {
+        if (n.kind == SpicRowKind::upic || n.kind == SpicRowKind::frame_set) {
+            nodes.push_back(n.name);
         }
     }
-    std::vector<std::string> rows;
-    {
-        AngleTable table =
-            AngleTable::load(area, m.angle_table, libraries.fetch(IndexId::angt, m.angle_table));
-        struct Freed {
-            ArrayArea& area;
-            ArrayHandle handle;
-            ~Freed() { area.free(handle); }
-        } freed{area, table.handle()};
-        for (int r = 1; r <= table.rows_used(); ++r) {
-            if (table.row_kind(r) == AngleRowKind::segment) {
-                rows.push_back(table.name(r));
-            }
-        }
-    }
+    return nodes;
+}
 
+// The angle table's segment rows, read in core and freed again.
+std::vector<std::string> segment_names(ArrayArea& area, Libraries& libraries,
+                                       const std::string& name) {
+    std::vector<std::string> rows;
+    AngleTable table = AngleTable::load(area, name, libraries.fetch(IndexId::angt, name));
+    struct Freed {
+        ArrayArea& area;
+        ArrayHandle handle;
+        ~Freed() { area.free(handle); }
+    } freed{area, table.handle()};
+    for (int r = 1; r <= table.rows_used(); ++r) {
+        if (table.row_kind(r) == AngleRowKind::segment) {
+            rows.push_back(table.name(r));
+        }
+    }
+    return rows;
+}
+
+void match(MotionMapping& m, const std::vector<std::string>& nodes,
+           const std::vector<std::string>& rows) {
     for (const std::string& row : rows) {
         (std::find(nodes.begin(), nodes.end(), row) != nodes.end() ? m.matched : m.unmatched_rows)
             .push_back(row);
@@ -124,11 +130,13 @@ MotionMapping map_motion(ArrayArea& area, Libraries& libraries, std::string_view
         }
     }
     if (m.matched.empty()) {
-        throw emu::InputError("MAP " + m.source + " ONTO " + m.target_spic +
-                              ": NO ROW OF ANGLE TABLE " + m.angle_table +
-                              " NAMES A SUB-PICTURE OF " + m.target_spic);
+        refuse(m, "NO ROW OF ANGLE TABLE " + m.angle_table + " NAMES A SUB-PICTURE OF " +
+                      m.target_spic);
     }
+}
 
+// The new SPST filed, its references raised first.
+void file_mapping(Libraries& libraries, const MotionMapping& m, const SequenceEntry& from) {
     const SequenceEntry made =
         SequenceEntry::spst(m.sequence, m.target_spic, m.angle_table, from.p);
     const std::vector<std::uint8_t> bytes = encode(made);
@@ -151,6 +159,21 @@ MotionMapping map_motion(ArrayArea& area, Libraries& libraries, std::string_view
         libraries.drop_reference({IndexId::spic, m.target_spic, ""}, referrer);
         throw;
     }
+}
+
+} // namespace
+
+MotionMapping map_motion(ArrayArea& area, Libraries& libraries, std::string_view source,
+                         std::string_view target_spic, std::string_view new_name) {
+    MotionMapping m;
+    m.source = std::string(source);
+    m.target_spic = std::string(target_spic);
+    m.sequence = std::string(new_name);
+    const SequenceEntry from = checked_source(libraries, m);
+    const std::vector<std::string> nodes = node_names(area, libraries, m.target_spic);
+    const std::vector<std::string> rows = segment_names(area, libraries, m.angle_table);
+    match(m, nodes, rows);
+    file_mapping(libraries, m, from);
     return m;
 }
 
