@@ -295,12 +295,12 @@ void Statement::fail_statement(std::string_view what) const {
     fail(*card, operand_column, last_operand_column, "OPERANDS", what);
 }
 
-Statement read_statement(std::span<const Card> cards, std::size_t& i) {
-    Statement st;
-    st.card = &cards[i];
-    st.keyword = statement_word(cards[i]);
+namespace {
+
+// The operand field of the statement at cards[i] and its continuation cards, one string, with
+// the card and column of each character; i is left at the card after the statement.
+std::string operand_text(std::span<const Card> cards, std::size_t& i, std::vector<Position>& pos) {
     std::string text;
-    std::vector<Position> pos;
     const Card* card = &cards[i];
     if (column(*card, operand_column) == ' ' &&
         !blank(*card, operand_column + 1, last_operand_column)) {
@@ -338,66 +338,87 @@ Statement read_statement(std::span<const Card> cards, std::size_t& i) {
         first = continued_column;
     }
     ++i;
+    return text;
+}
 
+// The values after KEY=: one, or a list (V1,V2,...); k is left after them.
+void operand_values(const std::string& text, const std::vector<Position>& pos, std::size_t begin,
+                    std::size_t& k, Operand& op) {
+    if (k < text.size() && text[k] == '(') {
+        op.list = true;
+        ++k;
+        for (;;) {
+            const std::size_t vb = k;
+            while (k < text.size() && text[k] != ',' && text[k] != ')') {
+                ++k;
+            }
+            Value v{.text = text.substr(vb, k - vb)};
+            locate(pos, vb, k, v.card, v.from, v.to);
+            op.values.push_back(v);
+            if (k >= text.size()) {
+                locate(pos, begin, k, op.card, op.from, op.to);
+                fail(*op.card, op.from, op.to, op.key, "THE LIST HAS NO CLOSING )");
+            }
+            if (text[k++] == ')') {
+                return;
+            }
+        }
+    }
+    const std::size_t vb = k;
+    while (k < text.size() && text[k] != ',') {
+        ++k;
+    }
+    Value v{.text = text.substr(vb, k - vb)};
+    locate(pos, vb, k, v.card, v.from, v.to);
+    op.values.push_back(v);
+}
+
+// One KEY=VALUE or KEY=(V1,V2,...) from text[k]; k is left at the comma after it, if any.
+Operand read_operand(const std::string& text, const std::vector<Position>& pos, std::size_t& k) {
+    const std::size_t begin = k;
+    Operand op;
+    while (k < text.size() && text[k] != '=' && text[k] != ',') {
+        op.key += text[k++];
+    }
+    const bool has_equals = k < text.size() && text[k] == '=';
+    std::size_t end = k;
+    if (has_equals) {
+        ++k; // '='
+        operand_values(text, pos, begin, k, op);
+        end = k;
+    }
+    locate(pos, begin, end, op.card, op.from, op.to);
+    if (op.key.empty()) {
+        fail(*op.card, op.from, op.to, "OPERANDS", "AN OPERAND IS MISSING (TWO COMMAS?)");
+    }
+    if (!has_equals) {
+        fail(*op.card, op.from, op.to, "OPERANDS",
+             "OPERAND " + op.key + " IS NOT OF THE FORM KEY=VALUE");
+    }
+    for (const Value& v : op.values) {
+        if (v.text.empty()) {
+            fail(*op.card, op.from, op.to, op.key, op.key + "= HAS AN EMPTY VALUE");
+        }
+    }
+    if (k < text.size() && text[k] != ',') {
+        fail(*op.card, op.from, op.to, op.key,
+             "AFTER " + op.key + "=(...) A COMMA OR THE END OF THE OPERANDS MUST FOLLOW");
+    }
+    return op;
+}
+
+} // namespace
+
+Statement read_statement(std::span<const Card> cards, std::size_t& i) {
+    Statement st;
+    st.card = &cards[i];
+    st.keyword = statement_word(cards[i]);
+    std::vector<Position> pos;
+    const std::string text = operand_text(cards, i, pos);
     // KEY=VALUE or KEY=(V1,V2,...), separated by commas.
     std::size_t k = 0;
     while (k < text.size()) {
-        const std::size_t begin = k;
-        Operand op;
-        while (k < text.size() && text[k] != '=' && text[k] != ',') {
-            op.key += text[k++];
-        }
-        const bool has_equals = k < text.size() && text[k] == '=';
-        std::size_t end = k;
-        if (has_equals) {
-            ++k; // '='
-            if (k < text.size() && text[k] == '(') {
-                op.list = true;
-                ++k;
-                for (;;) {
-                    const std::size_t vb = k;
-                    while (k < text.size() && text[k] != ',' && text[k] != ')') {
-                        ++k;
-                    }
-                    Value v{.text = text.substr(vb, k - vb)};
-                    locate(pos, vb, k, v.card, v.from, v.to);
-                    op.values.push_back(v);
-                    if (k >= text.size()) {
-                        locate(pos, begin, k, op.card, op.from, op.to);
-                        fail(*op.card, op.from, op.to, op.key, "THE LIST HAS NO CLOSING )");
-                    }
-                    if (text[k++] == ')') {
-                        break;
-                    }
-                }
-            } else {
-                const std::size_t vb = k;
-                while (k < text.size() && text[k] != ',') {
-                    ++k;
-                }
-                Value v{.text = text.substr(vb, k - vb)};
-                locate(pos, vb, k, v.card, v.from, v.to);
-                op.values.push_back(v);
-            }
-            end = k;
-        }
-        locate(pos, begin, end, op.card, op.from, op.to);
-        if (op.key.empty()) {
-            fail(*op.card, op.from, op.to, "OPERANDS", "AN OPERAND IS MISSING (TWO COMMAS?)");
-        }
-        if (!has_equals) {
-            fail(*op.card, op.from, op.to, "OPERANDS",
-                 "OPERAND " + op.key + " IS NOT OF THE FORM KEY=VALUE");
-        }
-        for (const Value& v : op.values) {
-            if (v.text.empty()) {
-                fail(*op.card, op.from, op.to, op.key, op.key + "= HAS AN EMPTY VALUE");
-            }
-        }
-        if (k < text.size() && text[k] != ',') {
-            fail(*op.card, op.from, op.to, op.key,
-                 "AFTER " + op.key + "=(...) A COMMA OR THE END OF THE OPERANDS MUST FOLLOW");
-        }
+        Operand op = read_operand(text, pos, k);
         if (st.find(op.key) != nullptr) {
             fail(*op.card, op.from, op.to, op.key, "OPERAND " + op.key + "= IS GIVEN TWICE");
         }
