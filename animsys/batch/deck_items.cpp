@@ -183,97 +183,111 @@ UpicItem parse_upic(const Statement& st, DataCards data) {
     return item;
 }
 
+namespace {
+
+// A node card's fields: NODE, A, FATHER, the label mark; the name checked against the SPIC's.
+SpicNode spic_node_card(const Card& card, const SpicItem& item) {
+    SpicNode node{.b = name_field(card, 1, "NODE"),
+                  .a = name_field(card, 8, "A"),
+                  .father = name_field(card, 15, "FATHER"),
+                  .hinge = 0,
+                  .is_label = false,
+                  .card = card.number};
+    for (int c : {7, 14, 21, 25}) {
+        expect_blank(card, c, c);
+    }
+    expect_blank(card, 27, last_data_column);
+    const char label = column(card, 26);
+    if (label != ' ' && label != 'L') {
+        fail(card, 26, 26, "LABEL",
+             std::string("'") + label + "' IS NEITHER BLANK (A UPIC NODE) NOR L (A LABEL)");
+    }
+    node.is_label = label == 'L';
+    if (node.b.empty()) {
+        fail(card, 1, 6, "NODE", "THE NODE'S NAME IS MISSING");
+    }
+    if (is_reserved_row(node.b)) {
+        fail(card, 1, 6, "NODE", node.b + " IS RESERVED FOR ANGLE TABLES AND CANNOT NAME A NODE");
+    }
+    for (const SpicNode& other : item.nodes) {
+        if (other.b == node.b) {
+            fail(card, 1, 6, "NODE",
+                 "NODE " + node.b + " IS ALREADY IN SPIC " + item.name + " (card " +
+                     std::to_string(other.card) + ")");
+        }
+    }
+    if (node.a == item.name) {
+        node.a.clear(); // the SPIC's own name, written out: the same as blank
+    }
+    return node;
+}
+
+// The father, and whether a UPIC ancestor exists to hold the hinge (layouts.md 3, HFN).
+bool upic_ancestor(const Card& card, const SpicItem& item, const SpicNode& node) {
+    if (item.nodes.empty()) {
+        if (!node.father.empty()) {
+            fail(card, 15, 20, "FATHER", "THE FIRST NODE IS THE PRINCIPAL NODE AND HAS NO FATHER");
+        }
+        return false;
+    }
+    if (node.father.empty()) {
+        fail(card, 15, 20, "FATHER", "ONLY THE FIRST NODE, THE PRINCIPAL NODE, HAS NO FATHER");
+    }
+    std::string up = node.father;
+    for (;;) {
+        const auto it = std::find_if(item.nodes.begin(), item.nodes.end(),
+                                     [&](const SpicNode& n) { return n.b == up; });
+        if (it == item.nodes.end()) {
+            fail(card, 15, 20, "FATHER",
+                 "FATHER " + node.father + " NAMES NO EARLIER NODE OF SPIC " + item.name);
+        }
+        if (!it->is_label) {
+            return true;
+        }
+        if (it->father.empty()) {
+            return false;
+        }
+        up = it->father;
+    }
+}
+
+// HINGE, columns 22-24: none for a label or a node with no UPIC above it, else 2 or more.
+void spic_hinge(const Card& card, SpicNode& node, std::optional<int> hinge,
+                bool has_upic_ancestor) {
+    if (node.is_label) {
+        if (!node.a.empty()) {
+            fail(card, 8, 13, "A", "A LABEL NAMES NO UPIC: COLUMNS 8-13 ARE BLANK");
+        }
+        if (hinge) {
+            fail(card, 22, 24, "HINGE", "A LABEL HAS NO HINGE");
+        }
+    } else if (has_upic_ancestor) {
+        if (!hinge) {
+            fail(card, 22, 24, "HINGE",
+                 "NODE " + node.b + " NEEDS THE ROW OF ITS HINGE IN THE FATHER'S UPIC");
+        }
+        if (*hinge < 2 || *hinge > max_halfword) {
+            fail(card, 22, 24, "HINGE",
+                 "HINGE ROW " + std::to_string(*hinge) +
+                     " IS NOT A HINGE ROW: ROW 2 IS THE PIVOT, ROW 1 THE HEADER");
+        }
+        node.hinge = *hinge;
+    } else if (hinge) {
+        fail(card, 22, 24, "HINGE", "NODE " + node.b + " HAS NO UPIC ABOVE IT AND SO NO HINGE ROW");
+    }
+}
+
+} // namespace
+
 SpicItem parse_spic(const Statement& st, DataCards data) {
     st.allow_only({"NAME", "ROWS"}, "SPIC");
     SpicItem item{.name = name_value(st.required("NAME", "SPIC")), .card = st.card->number};
     std::set<std::string> foreign;
     for (const Card* card : data) {
-        SpicNode node{.b = name_field(*card, 1, "NODE"),
-                      .a = name_field(*card, 8, "A"),
-                      .father = name_field(*card, 15, "FATHER"),
-                      .hinge = 0,
-                      .is_label = false,
-                      .card = card->number};
-        for (int c : {7, 14, 21, 25}) {
-            expect_blank(*card, c, c);
-        }
-        expect_blank(*card, 27, last_data_column);
-        const char label = column(*card, 26);
-        if (label != ' ' && label != 'L') {
-            fail(*card, 26, 26, "LABEL",
-                 std::string("'") + label + "' IS NEITHER BLANK (A UPIC NODE) NOR L (A LABEL)");
-        }
-        node.is_label = label == 'L';
-        if (node.b.empty()) {
-            fail(*card, 1, 6, "NODE", "THE NODE'S NAME IS MISSING");
-        }
-        if (is_reserved_row(node.b)) {
-            fail(*card, 1, 6, "NODE",
-                 node.b + " IS RESERVED FOR ANGLE TABLES AND CANNOT NAME A NODE");
-        }
-        for (const SpicNode& other : item.nodes) {
-            if (other.b == node.b) {
-                fail(*card, 1, 6, "NODE",
-                     "NODE " + node.b + " IS ALREADY IN SPIC " + item.name + " (card " +
-                         std::to_string(other.card) + ")");
-            }
-        }
-        if (node.a == item.name) {
-            node.a.clear(); // the SPIC's own name, written out: the same as blank
-        }
-        const auto hinge = integer_field(*card, 22, 24, "HINGE");
-        // The father, and whether a UPIC ancestor exists to hold the hinge (layouts.md 3, HFN).
-        bool upic_ancestor = false;
-        if (item.nodes.empty()) {
-            if (!node.father.empty()) {
-                fail(*card, 15, 20, "FATHER",
-                     "THE FIRST NODE IS THE PRINCIPAL NODE AND HAS NO FATHER");
-            }
-        } else {
-            if (node.father.empty()) {
-                fail(*card, 15, 20, "FATHER",
-                     "ONLY THE FIRST NODE, THE PRINCIPAL NODE, HAS NO FATHER");
-            }
-            std::string up = node.father;
-            for (;;) {
-                const auto it = std::find_if(item.nodes.begin(), item.nodes.end(),
-                                             [&](const SpicNode& n) { return n.b == up; });
-                if (it == item.nodes.end()) {
-                    fail(*card, 15, 20, "FATHER",
-                         "FATHER " + node.father + " NAMES NO EARLIER NODE OF SPIC " + item.name);
-                }
-                if (!it->is_label) {
-                    upic_ancestor = true;
-                    break;
-                }
-                if (it->father.empty()) {
-                    break;
-                }
-                up = it->father;
-            }
-        }
-        if (node.is_label) {
-            if (!node.a.empty()) {
-                fail(*card, 8, 13, "A", "A LABEL NAMES NO UPIC: COLUMNS 8-13 ARE BLANK");
-            }
-            if (hinge) {
-                fail(*card, 22, 24, "HINGE", "A LABEL HAS NO HINGE");
-            }
-        } else if (upic_ancestor) {
-            if (!hinge) {
-                fail(*card, 22, 24, "HINGE",
-                     "NODE " + node.b + " NEEDS THE ROW OF ITS HINGE IN THE FATHER'S UPIC");
-            }
-            if (*hinge < 2 || *hinge > max_halfword) {
-                fail(*card, 22, 24, "HINGE",
-                     "HINGE ROW " + std::to_string(*hinge) +
-                         " IS NOT A HINGE ROW: ROW 2 IS THE PIVOT, ROW 1 THE HEADER");
-            }
-            node.hinge = *hinge;
-        } else if (hinge) {
-            fail(*card, 22, 24, "HINGE",
-                 "NODE " + node.b + " HAS NO UPIC ABOVE IT AND SO NO HINGE ROW");
-        }
+        SpicNode node = spic_node_card(*card, item);
+        const auto hinge = integer_field(*card, 22, 24, "HINGE"); // read before FATHER is checked
+        const bool above = upic_ancestor(*card, item, node);
+        spic_hinge(*card, node, hinge, above);
         if (!node.is_label && !node.a.empty()) {
             foreign.insert(node.a);
         }
