@@ -1,9 +1,9 @@
 // The sequence interpreter: thesis chapter 3 section C (l. 2560-3340; R-Q1-R-Q3, R-A5) and
 // docs/layouts.md sections 5 and 6. A sequence's entry is read (one index search, one SEQ.LIB
 // block, R-Q2), the chain it names is resolved and checked, and frame k is computed only when
-// asked for (R-Q1, "potential pictures"). This file: the chain, the primaries (SA, SL, SM, SPSS,
-// SPST, SPSB), SSS and the concatenations (CSN, CSC, CSV); the structural secondaries are in
-// sequence_frames_structural.cpp.
+// asked for (R-Q1, "potential pictures"). This file: the chain, what it reads into core, the
+// source pictures kept for in-betweens and the steps the codes share; each code's own part is
+// its descriptor (sequence_kinds.h), the structural edit sequence_frames_structural.cpp.
 #include "animsys/sequence/sequence_frames.h"
 
 #include "animsys/picture/inbetween.h"

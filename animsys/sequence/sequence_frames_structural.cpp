@@ -6,7 +6,8 @@
 // each over the frame range (n0, NC, nf) of its base; docs/layouts.md section 5. Each modified
 // frame gets a tree of its own: a SPIC array in core rebuilt from the base frame's tree with
 // "new pointers in the tree structure" (l. 3206-3210); its parts are the base frame's arrays
-// and copies of the added ones, translated so that each added pivot lies on its hinge.
+// and copies of the added ones, translated so that each added pivot lies on its hinge. What each
+// code grafts where is its descriptor's (sequence_kinds_structural.cpp).
 #include "animsys/picture/spic_ops.h"
 #include "animsys/picture/upic_ops.h"
 #include "animsys/sequence/sequence_frames_internal.h"
