@@ -381,9 +381,7 @@ SequenceItem parse_sequence(const Statement& st) {
     const auto code = sequence_code_of(mnemonic);
     if (!code) {
         fail(*code_op.card, code_op.from, code_op.to, "CODE",
-             "CODE=" + mnemonic +
-                 " IS NOT A SEQUENCE CODE: SA SL SM SPSS SPST SPSB SSS CSN CSC CSV SSDP SSAP "
-                 "SSRP SSRS SSAS");
+             "CODE=" + mnemonic + " IS NOT A SEQUENCE CODE: " + sequence_mnemonics());
     }
     SequenceItem item{
         .name = name_value(st.required("NAME", "SEQ")), .code = *code, .card = st.card->number};

@@ -61,6 +61,16 @@ const SequenceCardKind& sequence_card(SequenceCode code) {
                           "' has no SEQ statement");
 }
 
+std::string sequence_mnemonics() {
+    std::string text;
+    for (const auto group : {primary_sequence_cards(), secondary_sequence_cards()}) {
+        for (const SequenceCardKind& kind : group) {
+            text += (text.empty() ? "" : " ") + std::string(sequence_mnemonic(kind.code));
+        }
+    }
+    return text;
+}
+
 int with_interpolation(int frames, int factor) {
     if (frames <= 0) {
         return 0;

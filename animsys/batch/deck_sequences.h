@@ -62,6 +62,8 @@ std::span<const SequenceCardKind> primary_sequence_cards();
 std::span<const SequenceCardKind> secondary_sequence_cards();
 // The descriptor of a code (every code of SequenceCode has one).
 const SequenceCardKind& sequence_card(SequenceCode code);
+// "SA SL ... SSAS": every code a SEQ statement takes, in table order.
+std::string sequence_mnemonics();
 
 // R-Q3's interpolation factor (SEED-DIGEST): IF > 0 inserts IF frames between each adjacent
 // pair; 0 or -1 none; -n takes every nth frame.

@@ -4,11 +4,13 @@
 // (R-Q4, animsys/sequence/convert.h). The shipped deck tapes/decks/manwoman.deck is loaded onto
 // a formatted 2314 pack; every point is read back from emulated core.
 #include "animsys/batch/deck_loader.h"
+#include "animsys/batch/deck_sequences.h"
 #include "animsys/core/angle_table.h"
 #include "animsys/core/upic_array.h"
 #include "animsys/library/libraries.h"
 #include "animsys/sequence/convert.h"
 #include "animsys/sequence/sequence_frames.h"
+#include "animsys/sequence/sequence_kinds.h"
 #include "emulator/core/error.h"
 #include "emulator/core/host_file.h"
 #include "emulator/dasd/image_volume_store.h"
@@ -279,6 +281,36 @@ TEST_F(MoreFramesTest, RQ3SsapWithASpicAsTheAddedPicture) {
     const SequenceFrame g = apc.frame(5, "G"); // past the range: RUN's frame
     EXPECT_EQ(g.picture.parts.size(), 16U);
     free_picture(area, g.picture);
+}
+
+// R-Q3: every code has one interpreter descriptor and one deck descriptor, each its own; the
+// deck's list of codes is the table's order.
+TEST(SequenceKinds, RQ3EveryCodeHasOneInterpreterAndOneDeckDescriptor) {
+    std::size_t interpreter = 0;
+    for (const auto group :
+         {seq::primary_kinds(), seq::secondary_kinds(), seq::structural_kinds()}) {
+        interpreter += group.size();
+    }
+    std::size_t deck = 0;
+    for (const auto group :
+         {batch::detail::primary_sequence_cards(), batch::detail::secondary_sequence_cards()}) {
+        deck += group.size();
+    }
+    EXPECT_EQ(interpreter, 15U);
+    EXPECT_EQ(deck, 15U);
+    for (int c = 0x01; c <= 0x0F; ++c) {
+        const auto code = static_cast<SequenceCode>(c);
+        SCOPED_TRACE(std::string(sequence_mnemonic(code)));
+        EXPECT_EQ(seq::kind_of(code).code, code);
+        EXPECT_EQ(batch::detail::sequence_card(code).code, code);
+        const bool primary = c <= 0x06;
+        const seq::ConvertAs as = seq::kind_of(code).convert;
+        EXPECT_EQ(as, code == SequenceCode::SPST ? seq::ConvertAs::key_frames
+                      : primary                  ? seq::ConvertAs::refused
+                                                 : seq::ConvertAs::frame_set);
+    }
+    EXPECT_EQ(batch::detail::sequence_mnemonics(),
+              "SA SL SM SPSS SPST SPSB SSS CSN CSC CSV SSDP SSAP SSRP SSRS SSAS");
 }
 
 } // namespace
