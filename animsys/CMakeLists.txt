@@ -28,11 +28,17 @@ m44_library(m44_animsys SOURCES
   sequence/motion_mapping.cpp
   sequence/sequence_frames.cpp
   sequence/sequence_frames_structural.cpp
+  sequence/sequence_kinds_primary.cpp
+  sequence/sequence_kinds_secondary.cpp
+  sequence/sequence_kinds_structural.cpp
   sequence/measure.cpp
   sequence/convert.cpp
   batch/deck.cpp
   batch/deck_cards.cpp
   batch/deck_items.cpp
+  batch/deck_sequences.cpp
+  batch/deck_sequences_primary.cpp
+  batch/deck_sequences_secondary.cpp
   batch/deck_loader.cpp
   batch/deck_loader_build.cpp
   batch/deck_loader_job.cpp

@@ -4,6 +4,8 @@
 // check that needs no library is made here, before the caller stores anything.
 #include "animsys/batch/deck_items.h"
 
+#include "animsys/batch/deck_sequences.h"
+
 #include <algorithm>
 #include <array>
 #include <set>
@@ -11,8 +13,6 @@
 
 namespace anim::batch::detail {
 namespace {
-
-constexpr int max_halfword = 32767;
 
 bool is_reserved_row(std::string_view name) {
     return name == "XAXIS" || name == "YAXIS" || name == "ROTATE" || name == "SCALE";
@@ -139,16 +139,6 @@ template <typename Row> void main_card_common(const Card& card, Row& row) {
     row.card = card.number;
 }
 
-std::optional<SequenceCode> code_of(std::string_view mnemonic) {
-    for (int k = 0x01; k <= 0x0F; ++k) {
-        const auto code = static_cast<SequenceCode>(k);
-        if (mnemonic == sequence_code_mnemonic(code)) {
-            return code;
-        }
-    }
-    return std::nullopt;
-}
-
 } // namespace
 
 UpicItem parse_upic(const Statement& st, DataCards data) {
@@ -193,97 +183,111 @@ UpicItem parse_upic(const Statement& st, DataCards data) {
     return item;
 }
 
+namespace {
+
+// A node card's fields: NODE, A, FATHER, the label mark; the name checked against the SPIC's.
+SpicNode spic_node_card(const Card& card, const SpicItem& item) {
+    SpicNode node{.b = name_field(card, 1, "NODE"),
+                  .a = name_field(card, 8, "A"),
+                  .father = name_field(card, 15, "FATHER"),
+                  .hinge = 0,
+                  .is_label = false,
+                  .card = card.number};
+    for (int c : {7, 14, 21, 25}) {
+        expect_blank(card, c, c);
+    }
+    expect_blank(card, 27, last_data_column);
+    const char label = column(card, 26);
+    if (label != ' ' && label != 'L') {
+        fail(card, 26, 26, "LABEL",
+             std::string("'") + label + "' IS NEITHER BLANK (A UPIC NODE) NOR L (A LABEL)");
+    }
+    node.is_label = label == 'L';
+    if (node.b.empty()) {
+        fail(card, 1, 6, "NODE", "THE NODE'S NAME IS MISSING");
+    }
+    if (is_reserved_row(node.b)) {
+        fail(card, 1, 6, "NODE", node.b + " IS RESERVED FOR ANGLE TABLES AND CANNOT NAME A NODE");
+    }
+    for (const SpicNode& other : item.nodes) {
+        if (other.b == node.b) {
+            fail(card, 1, 6, "NODE",
+                 "NODE " + node.b + " IS ALREADY IN SPIC " + item.name + " (card " +
+                     std::to_string(other.card) + ")");
+        }
+    }
+    if (node.a == item.name) {
+        node.a.clear(); // the SPIC's own name, written out: the same as blank
+    }
+    return node;
+}
+
+// The father, and whether a UPIC ancestor exists to hold the hinge (layouts.md 3, HFN).
+bool upic_ancestor(const Card& card, const SpicItem& item, const SpicNode& node) {
+    if (item.nodes.empty()) {
+        if (!node.father.empty()) {
+            fail(card, 15, 20, "FATHER", "THE FIRST NODE IS THE PRINCIPAL NODE AND HAS NO FATHER");
+        }
+        return false;
+    }
+    if (node.father.empty()) {
+        fail(card, 15, 20, "FATHER", "ONLY THE FIRST NODE, THE PRINCIPAL NODE, HAS NO FATHER");
+    }
+    std::string up = node.father;
+    for (;;) {
+        const auto it = std::find_if(item.nodes.begin(), item.nodes.end(),
+                                     [&](const SpicNode& n) { return n.b == up; });
+        if (it == item.nodes.end()) {
+            fail(card, 15, 20, "FATHER",
+                 "FATHER " + node.father + " NAMES NO EARLIER NODE OF SPIC " + item.name);
+        }
+        if (!it->is_label) {
+            return true;
+        }
+        if (it->father.empty()) {
+            return false;
+        }
+        up = it->father;
+    }
+}
+
+// HINGE, columns 22-24: none for a label or a node with no UPIC above it, else 2 or more.
+void spic_hinge(const Card& card, SpicNode& node, std::optional<int> hinge,
+                bool has_upic_ancestor) {
+    if (node.is_label) {
+        if (!node.a.empty()) {
+            fail(card, 8, 13, "A", "A LABEL NAMES NO UPIC: COLUMNS 8-13 ARE BLANK");
+        }
+        if (hinge) {
+            fail(card, 22, 24, "HINGE", "A LABEL HAS NO HINGE");
+        }
+    } else if (has_upic_ancestor) {
+        if (!hinge) {
+            fail(card, 22, 24, "HINGE",
+                 "NODE " + node.b + " NEEDS THE ROW OF ITS HINGE IN THE FATHER'S UPIC");
+        }
+        if (*hinge < 2 || *hinge > max_halfword) {
+            fail(card, 22, 24, "HINGE",
+                 "HINGE ROW " + std::to_string(*hinge) +
+                     " IS NOT A HINGE ROW: ROW 2 IS THE PIVOT, ROW 1 THE HEADER");
+        }
+        node.hinge = *hinge;
+    } else if (hinge) {
+        fail(card, 22, 24, "HINGE", "NODE " + node.b + " HAS NO UPIC ABOVE IT AND SO NO HINGE ROW");
+    }
+}
+
+} // namespace
+
 SpicItem parse_spic(const Statement& st, DataCards data) {
     st.allow_only({"NAME", "ROWS"}, "SPIC");
     SpicItem item{.name = name_value(st.required("NAME", "SPIC")), .card = st.card->number};
     std::set<std::string> foreign;
     for (const Card* card : data) {
-        SpicNode node{.b = name_field(*card, 1, "NODE"),
-                      .a = name_field(*card, 8, "A"),
-                      .father = name_field(*card, 15, "FATHER"),
-                      .hinge = 0,
-                      .is_label = false,
-                      .card = card->number};
-        for (int c : {7, 14, 21, 25}) {
-            expect_blank(*card, c, c);
-        }
-        expect_blank(*card, 27, last_data_column);
-        const char label = column(*card, 26);
-        if (label != ' ' && label != 'L') {
-            fail(*card, 26, 26, "LABEL",
-                 std::string("'") + label + "' IS NEITHER BLANK (A UPIC NODE) NOR L (A LABEL)");
-        }
-        node.is_label = label == 'L';
-        if (node.b.empty()) {
-            fail(*card, 1, 6, "NODE", "THE NODE'S NAME IS MISSING");
-        }
-        if (is_reserved_row(node.b)) {
-            fail(*card, 1, 6, "NODE",
-                 node.b + " IS RESERVED FOR ANGLE TABLES AND CANNOT NAME A NODE");
-        }
-        for (const SpicNode& other : item.nodes) {
-            if (other.b == node.b) {
-                fail(*card, 1, 6, "NODE",
-                     "NODE " + node.b + " IS ALREADY IN SPIC " + item.name + " (card " +
-                         std::to_string(other.card) + ")");
-            }
-        }
-        if (node.a == item.name) {
-            node.a.clear(); // the SPIC's own name, written out: the same as blank
-        }
-        const auto hinge = integer_field(*card, 22, 24, "HINGE");
-        // The father, and whether a UPIC ancestor exists to hold the hinge (layouts.md 3, HFN).
-        bool upic_ancestor = false;
-        if (item.nodes.empty()) {
-            if (!node.father.empty()) {
-                fail(*card, 15, 20, "FATHER",
-                     "THE FIRST NODE IS THE PRINCIPAL NODE AND HAS NO FATHER");
-            }
-        } else {
-            if (node.father.empty()) {
-                fail(*card, 15, 20, "FATHER",
-                     "ONLY THE FIRST NODE, THE PRINCIPAL NODE, HAS NO FATHER");
-            }
-            std::string up = node.father;
-            for (;;) {
-                const auto it = std::find_if(item.nodes.begin(), item.nodes.end(),
-                                             [&](const SpicNode& n) { return n.b == up; });
-                if (it == item.nodes.end()) {
-                    fail(*card, 15, 20, "FATHER",
-                         "FATHER " + node.father + " NAMES NO EARLIER NODE OF SPIC " + item.name);
-                }
-                if (!it->is_label) {
-                    upic_ancestor = true;
-                    break;
-                }
-                if (it->father.empty()) {
-                    break;
-                }
-                up = it->father;
-            }
-        }
-        if (node.is_label) {
-            if (!node.a.empty()) {
-                fail(*card, 8, 13, "A", "A LABEL NAMES NO UPIC: COLUMNS 8-13 ARE BLANK");
-            }
-            if (hinge) {
-                fail(*card, 22, 24, "HINGE", "A LABEL HAS NO HINGE");
-            }
-        } else if (upic_ancestor) {
-            if (!hinge) {
-                fail(*card, 22, 24, "HINGE",
-                     "NODE " + node.b + " NEEDS THE ROW OF ITS HINGE IN THE FATHER'S UPIC");
-            }
-            if (*hinge < 2 || *hinge > max_halfword) {
-                fail(*card, 22, 24, "HINGE",
-                     "HINGE ROW " + std::to_string(*hinge) +
-                         " IS NOT A HINGE ROW: ROW 2 IS THE PIVOT, ROW 1 THE HEADER");
-            }
-            node.hinge = *hinge;
-        } else if (hinge) {
-            fail(*card, 22, 24, "HINGE",
-                 "NODE " + node.b + " HAS NO UPIC ABOVE IT AND SO NO HINGE ROW");
-        }
+        SpicNode node = spic_node_card(*card, item);
+        const auto hinge = integer_field(*card, 22, 24, "HINGE"); // read before FATHER is checked
+        const bool above = upic_ancestor(*card, item, node);
+        spic_hinge(*card, node, hinge, above);
         if (!node.is_label && !node.a.empty()) {
             foreign.insert(node.a);
         }
@@ -374,172 +378,15 @@ AngleTableItem parse_angle_table(const Statement& st, DataCards data) {
 SequenceItem parse_sequence(const Statement& st) {
     const Operand& code_op = st.required("CODE", "SEQ");
     const std::string mnemonic = single(code_op).text;
-    const auto code = code_of(mnemonic);
+    const auto code = sequence_code_of(mnemonic);
     if (!code) {
         fail(*code_op.card, code_op.from, code_op.to, "CODE",
-             "CODE=" + mnemonic +
-                 " IS NOT A SEQUENCE CODE: SA SL SM SPSS SPST SPSB SSS CSN CSC CSV SSDP SSAP "
-                 "SSRP SSRS SSAS");
+             "CODE=" + mnemonic + " IS NOT A SEQUENCE CODE: " + sequence_mnemonics());
     }
     SequenceItem item{
         .name = name_value(st.required("NAME", "SEQ")), .code = *code, .card = st.card->number};
-    const std::string what = mnemonic;
-    const auto frames = [&] {
-        for (auto [key, field] :
-             {std::pair{"N0", &item.frames.n0}, std::pair{"NF", &item.frames.nf},
-              std::pair{"NC", &item.frames.nc}}) {
-            if (const Operand* op = st.find(key)) {
-                *field = int_value(*op, 1, max_halfword);
-            }
-        }
-        if (item.frames.n0 != 0 && item.frames.nf != 0 && item.frames.n0 > item.frames.nf) {
-            const Operand& nf = *st.find("NF");
-            fail(*nf.card, nf.from, nf.to, "NF",
-                 "N0=" + std::to_string(item.frames.n0) +
-                     " IS AFTER NF=" + std::to_string(item.frames.nf));
-        }
-    };
-    const auto interpolation = [&] {
-        if (const Operand* op = st.find("IF")) {
-            item.p = int_value(*op, -128, 127);
-        }
-    };
-    const auto name_of = [&](std::string_view key) { return name_value(st.required(key, what)); };
-    const auto optional_name = [&](std::string_view key) {
-        const Operand* op = st.find(key);
-        return op == nullptr ? std::string{} : name_value(*op);
-    };
-    const auto hinge = [&](bool needed) {
-        const Operand* op = needed ? &st.required("HINGE", what) : st.find("HINGE");
-        if (op != nullptr) {
-            item.hinge = int_value(*op, 2, max_halfword);
-        }
-    };
-    switch (*code) {
-    case SequenceCode::sa:
-        st.allow_only({"NAME", "CODE", "SET", "IF"}, what);
-        item.frame_set = name_of("SET");
-        interpolation();
-        break;
-    case SequenceCode::sl: {
-        st.allow_only({"NAME", "CODE", "FROM", "TO", "J"}, what);
-        const Operand& from = st.required("FROM", what);
-        item.pic = pic_value(from);
-        if (!item.pic.is_upic) {
-            fail(*from.card, from.from, from.to, "FROM",
-                 "SL STARTS FROM A UPIC: A.B, OR .B WHEN IT BELONGS TO NO SPIC");
-        }
-        item.pic_to = pic_value(st.required("TO", what));
-        if (const Operand* j = st.find("J")) {
-            item.p = int_value(*j, 0, 255);
-        }
-        break;
-    }
-    case SequenceCode::sm:
-        st.allow_only({"NAME", "CODE", "PIC"}, what);
-        item.pic = pic_value(st.required("PIC", what));
-        break;
-    case SequenceCode::spss:
-        st.allow_only({"NAME", "CODE", "SET", "SPIC", "IF"}, what);
-        item.frame_set = name_of("SET");
-        item.spic = optional_name("SPIC");
-        interpolation();
-        break;
-    case SequenceCode::spst:
-        st.allow_only({"NAME", "CODE", "SPIC", "ANGT", "IF"}, what);
-        item.spic = name_of("SPIC");
-        item.angle_table = name_of("ANGT");
-        interpolation();
-        break;
-    case SequenceCode::spsb:
-        st.allow_only({"NAME", "CODE", "SET", "SPIC", "ANGT", "IF"}, what);
-        item.frame_set = name_of("SET");
-        item.spic = name_of("SPIC");
-        item.angle_table = name_of("ANGT");
-        interpolation();
-        break;
-    case SequenceCode::sss:
-        st.allow_only({"NAME", "CODE", "SEQ", "IF", "N0", "NF", "NC"}, what);
-        item.sequence = name_of("SEQ");
-        interpolation();
-        frames();
-        break;
-    case SequenceCode::csn:
-    case SequenceCode::csc:
-    case SequenceCode::csv: {
-        st.allow_only({"NAME", "CODE", "SEQS"}, what);
-        const Operand& seqs = st.required("SEQS", what);
-        if (seqs.values.size() < 2 || seqs.values.size() > 5) {
-            fail(*seqs.card, seqs.from, seqs.to, "SEQS",
-                 what + " CONCATENATES 2 TO 5 SEQUENCES, NOT " +
-                     std::to_string(seqs.values.size()));
-        }
-        for (const Value& v : seqs.values) {
-            item.names.push_back(name_value(v, "SEQS"));
-        }
-        item.p = static_cast<int>(item.names.size());
-        break;
-    }
-    case SequenceCode::ssdp:
-        st.allow_only({"NAME", "CODE", "SEQ", "NODE", "N0", "NF", "NC"}, what);
-        item.sequence = name_of("SEQ");
-        item.node = name_of("NODE");
-        frames();
-        break;
-    case SequenceCode::ssap:
-        st.allow_only({"NAME", "CODE", "SEQ", "NODE", "PIC", "HINGE", "N0", "NF", "NC"}, what);
-        item.sequence = name_of("SEQ");
-        item.node = name_of("NODE");
-        item.pic = pic_value(st.required("PIC", what));
-        hinge(true);
-        frames();
-        break;
-    case SequenceCode::ssrp: {
-        st.allow_only({"NAME", "CODE", "SEQ", "NODE", "PIC", "YNODE", "HINGE", "REPLACE", "TAKE",
-                       "N0", "NF", "NC"},
-                      what);
-        item.sequence = name_of("SEQ");
-        item.node = name_of("NODE");
-        item.pic = pic_value(st.required("PIC", what));
-        item.node_y = optional_name("YNODE");
-        hinge(false);
-        // P bits (layouts.md section 5): X'01' replace the branch X, X'02' take the branch Y.
-        for (auto [key, bit] : {std::pair{"REPLACE", 0x01}, std::pair{"TAKE", 0x02}}) {
-            if (const Operand* op = st.find(key)) {
-                const Value& v = single(*op);
-                if (v.text != "NODE" && v.text != "BRANCH") {
-                    fail(*v.card, v.from, v.to, key,
-                         std::string(key) + "=" + v.text + " IS NEITHER NODE NOR BRANCH");
-                }
-                if (v.text == "BRANCH") {
-                    item.p |= bit;
-                }
-            }
-        }
-        frames();
-        break;
-    }
-    case SequenceCode::ssrs:
-        st.allow_only(
-            {"NAME", "CODE", "SEQ", "BRANCH", "SEQY", "YBRANCH", "HINGE", "N0", "NF", "NC"}, what);
-        item.sequence = name_of("SEQ");
-        item.node = name_of("BRANCH");
-        item.sequence_y = name_of("SEQY");
-        item.node_y = optional_name("YBRANCH");
-        hinge(false);
-        frames();
-        break;
-    case SequenceCode::ssas:
-        st.allow_only({"NAME", "CODE", "SEQ", "NODE", "SEQY", "YBRANCH", "HINGE", "N0", "NF", "NC"},
-                      what);
-        item.sequence = name_of("SEQ");
-        item.node = name_of("NODE");
-        item.sequence_y = name_of("SEQY");
-        item.node_y = optional_name("YBRANCH");
-        hinge(true);
-        frames();
-        break;
-    }
+    SequenceCard card{.st = st, .item = item, .what = mnemonic};
+    sequence_card(*code).parse(card);
     return item;
 }
 

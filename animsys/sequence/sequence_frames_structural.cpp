@@ -6,7 +6,8 @@
 // each over the frame range (n0, NC, nf) of its base; docs/layouts.md section 5. Each modified
 // frame gets a tree of its own: a SPIC array in core rebuilt from the base frame's tree with
 // "new pointers in the tree structure" (l. 3206-3210); its parts are the base frame's arrays
-// and copies of the added ones, translated so that each added pivot lies on its hinge.
+// and copies of the added ones, translated so that each added pivot lies on its hinge. What each
+// code grafts where is its descriptor's (sequence_kinds_structural.cpp).
 #include "animsys/picture/spic_ops.h"
 #include "animsys/picture/upic_ops.h"
 #include "animsys/sequence/sequence_frames_internal.h"
@@ -18,21 +19,6 @@
 namespace anim::seq {
 
 namespace {
-
-bool upic_node(SpicRowKind kind) {
-    return kind == SpicRowKind::upic || kind == SpicRowKind::frame_set;
-}
-
-enum class Edit { delete_branch, add_son, replace_node, replace_branch };
-
-// What goes into the tree: a branch (or a node) of a source frame's tree, or a single UPIC.
-struct Graft {
-    const Built* source = nullptr;
-    int root = 0;   // the source tree's row; 0 for an unstructured source (one UPIC)
-    PicName upic{}; // that UPIC's name (unstructured source)
-    bool whole_branch = true;
-    int hinge = 0; // HFN of the graft's root; 0 = X's own (SSRP)
-};
 
 int emit(SpicArray& to, int father, const std::string& b, const std::string& a, SpicRowKind kind,
          int hinge) {
@@ -48,19 +34,19 @@ int emit(SpicArray& to, int father, const std::string& b, const std::string& a, 
 
 } // namespace
 
-void State::resolve_structural(Node& node, std::vector<std::string>& chain) {
-    const SequenceEntry e = entry(node);
+void resolve_structural_base(State& s, std::size_t n, const SequenceEntry& e,
+                             std::vector<std::string>& chain, int frames_slot) {
+    Node& node = *s.nodes[n];
     const std::string who = node.where();
-    const std::string code(sequence_mnemonic(e.code));
-    const std::size_t base = resolve(e.name_at(1), chain, &node);
+    const std::size_t base = s.resolve(e.name_at(1), chain, &node);
     node.subs = {base};
-    inherit_roots(node, *nodes[base]);
-    const Node& b = *nodes[base];
+    s.inherit_roots(node, *s.nodes[base]);
+    const Node& b = *s.nodes[base];
     if (b.unstructured_roots) {
-        throw emu::InputError(who + ": " + code + " MODIFIES THE SPIC OF A STRUCTURED SEQUENCE, " +
-                              "BUT " + b.name + " HAS UNSTRUCTURED FRAMES");
+        throw emu::InputError(who + ": " + std::string(sequence_mnemonic(e.code)) +
+                              " MODIFIES THE SPIC OF A STRUCTURED SEQUENCE, " + "BUT " + b.name +
+                              " HAS UNSTRUCTURED FRAMES");
     }
-    const int frames_slot = e.code == SequenceCode::SSDP ? 3 : 5;
     const SequenceRange f = e.frames_at(frames_slot);
     const int n0 = f.n0 == 0 ? 1 : f.n0;
     const int nf = f.nf == 0 ? b.count : f.nf;
@@ -74,32 +60,46 @@ void State::resolve_structural(Node& node, std::vector<std::string>& chain) {
                               std::to_string(b.count) + " FRAMES");
     }
     node.count = b.count;
-    if (e.code == SequenceCode::SSAP || e.code == SequenceCode::SSRP) {
-        node.pic = e.pic_at(3);
-        if (node.pic.b.empty()) {
-            node.pic_spic = spic_with_upics(node.pic.a, who).handle();
-        } else {
-            node.upic_x = upic(node.pic, who).handle();
-        }
-    }
-    if (e.code == SequenceCode::SSRS || e.code == SequenceCode::SSAS) {
-        const std::size_t y = resolve(e.name_at(3), chain, &node);
-        node.subs.push_back(y);
-        inherit_roots(node, *nodes[y]);
-        if (nodes[y]->unstructured_roots) {
-            throw emu::InputError(who + ": SEQ-Y " + nodes[y]->name +
-                                  " HAS UNSTRUCTURED FRAMES; ITS BRANCH CANNOT BE TAKEN");
-        }
-    }
 }
 
 namespace {
 
-// The edit of one frame; `base` is consumed (its arrays become the result's or are freed).
-Built edit_frame(State& s, Built& base, const std::string& x, Edit what, const Graft* graft,
-                 const std::string& who) {
-    ArrayArea& area = s.area;
-    const SpicArray t(area, *base.tree);
+// The edit of one frame, in steps: the new tree (base rows and graft rows), its B names
+// checked, the base's arrays kept or freed, the parts of the result, the grafts placed.
+class FrameEdit {
+public:
+    FrameEdit(State& s, const Built& base, const std::string& x, Edit what, const Graft* graft,
+              const std::string& who);
+    // `base` is consumed (its arrays become the result's or are freed).
+    Built run(Built& base);
+
+private:
+    int put_graft(int father);
+    void emit_tree();
+    void check_names() const;
+    void keep_base_parts(Built& base) const;
+    void make_parts(const Built& base, Built& out);
+    void place(const Built& out, int row) const;
+
+    State& m_s;
+    ArrayArea& m_area;
+    SpicArray m_t; // the base frame's tree
+    SpicNode m_x;
+    Edit m_what;
+    const Graft* m_graft;
+    const std::string& m_who;
+    std::set<int> m_skip;          // base rows that go
+    std::vector<int> m_graft_rows; // the graft's rows, its root first
+    std::optional<SpicArray> m_src_tree;
+    int m_hinge = 0;
+    std::optional<SpicArray> m_n;    // the new tree
+    std::map<int, int> m_from_base;  // new row -> base row
+    std::map<int, int> m_from_graft; // new row -> source row (0: the single UPIC)
+    std::vector<UpicArray> m_copies;
+    int m_graft_root = 0;
+};
+
+SpicNode node_x(const SpicArray& t, const std::string& x, Edit what, const std::string& who) {
     std::optional<SpicNode> xn = t.find(x);
     if (!xn) {
         throw emu::InputError(who + ": NODE " + x + " IS NOT IN THE FRAME'S SPIC");
@@ -108,264 +108,252 @@ Built edit_frame(State& s, Built& base, const std::string& x, Edit what, const G
         throw emu::InputError(who + ": NODE " + x +
                               " IS THE PRINCIPAL NODE; DELETING ITS BRANCH LEAVES NO PICTURE");
     }
-    std::set<int> skip;
-    if (what == Edit::delete_branch || what == Edit::replace_branch) {
-        const std::vector<int> rows = spic_ops::branch_rows(t, xn->row);
-        skip.insert(rows.begin(), rows.end());
-    }
-    // The graft's rows, its root first.
-    std::vector<int> graft_rows;
-    std::optional<SpicArray> src_tree;
-    if (graft && graft->root != 0) {
-        src_tree.emplace(area, *graft->source->tree);
-        graft_rows = graft->whole_branch ? spic_ops::branch_rows(*src_tree, graft->root)
-                                         : std::vector<int>{graft->root};
-    }
-    const int hinge = graft && graft->hinge != 0 ? graft->hinge : xn->hinge;
+    return *xn;
+}
 
-    SpicArray n = SpicArray::create(
-        area, s.temp_name(),
-        static_cast<std::uint16_t>(t.last_row() + static_cast<int>(graft_rows.size()) + 8));
-    std::map<int, int> from_base;  // new row -> base row
-    std::map<int, int> from_graft; // new row -> source row (0: the single UPIC)
-    std::vector<UpicArray> copies;
-    int graft_root = 0;
+FrameEdit::FrameEdit(State& s, const Built& base, const std::string& x, Edit what,
+                     const Graft* graft, const std::string& who)
+    : m_s(s), m_area(s.area), m_t(s.area, *base.tree), m_x(node_x(m_t, x, what, who)), m_what(what),
+      m_graft(graft), m_who(who) {
+    if (what == Edit::delete_branch || what == Edit::replace_branch) {
+        const std::vector<int> rows = spic_ops::branch_rows(m_t, m_x.row);
+        m_skip.insert(rows.begin(), rows.end());
+    }
+    if (graft && graft->root != 0) {
+        m_src_tree.emplace(m_area, *graft->source->tree);
+        m_graft_rows = graft->whole_branch ? spic_ops::branch_rows(*m_src_tree, graft->root)
+                                           : std::vector<int>{graft->root};
+    }
+    m_hinge = graft && graft->hinge != 0 ? graft->hinge : m_x.hinge;
+}
+
+int FrameEdit::put_graft(int father) {
+    SpicArray& n = *m_n;
+    if (!m_src_tree) {
+        m_graft_root =
+            emit(n, father, m_graft->upic.b, m_graft->upic.a, SpicRowKind::upic, m_hinge);
+        m_from_graft[m_graft_root] = 0;
+        return m_graft_root;
+    }
+    std::map<int, int> gm;
+    for (const int r : m_graft_rows) {
+        const SpicNode g = m_src_tree->node(r);
+        const bool root = r == m_graft->root;
+        const int row = emit(n, root ? father : gm.at(g.father), g.name, g.a_name, g.kind,
+                             root ? m_hinge : g.hinge);
+        gm[r] = row;
+        m_from_graft[row] = r;
+    }
+    m_graft_root = gm.at(m_graft->root);
+    return m_graft_root;
+}
+
+// The base's rows in order, X replaced or its branch skipped, the graft put in.
+void FrameEdit::emit_tree() {
+    std::map<int, int> m; // base row -> new row
+    for (const SpicNode& b : m_t.nodes()) {
+        const bool replaced =
+            b.row == m_x.row && (m_what == Edit::replace_node || m_what == Edit::replace_branch);
+        if (m_skip.count(b.row) != 0 && !replaced) {
+            continue;
+        }
+        const int father = b.father == 0 ? 0 : m.at(b.father);
+        if (replaced) {
+            m[b.row] = put_graft(father);
+            continue;
+        }
+        const int row = emit(*m_n, father, b.name, b.a_name, b.kind, b.hinge);
+        m[b.row] = row;
+        m_from_base[row] = b.row;
+    }
+    if (m_what == Edit::add_son) {
+        (void)put_graft(m.at(m_x.row)); // the youngest son of X
+    }
+}
+
+// The arrays of a frame are named by B: B names must differ.
+void FrameEdit::check_names() const {
+    std::set<std::string> names;
+    for (const SpicNode& v : m_n->nodes()) {
+        if (upic_node(v.kind) && !names.insert(v.name).second) {
+            throw emu::InputError(m_who + ": SUB-PICTURE " + v.name +
+                                  " WOULD BE IN THE FRAME TWICE");
+        }
+    }
+}
+
+// The base frame's arrays that stay; the others go before the copies are made.
+void FrameEdit::keep_base_parts(Built& base) const {
+    CompletedPicture kept{.name = base.picture.name, .frame = base.picture.frame, .parts = {}};
+    for (const PicturePart& p : base.picture.parts) {
+        const auto stays = std::find_if(m_from_base.begin(), m_from_base.end(), [&](const auto& r) {
+            return m_t.node(r.second).name == p.b;
+        });
+        if (stays != m_from_base.end()) {
+            kept.parts.push_back(p);
+        } else {
+            m_area.free(p.handle);
+        }
+    }
+    base.picture.parts = kept.parts;
+}
+
+// The result's parts in the new tree's order: the base's own arrays, copies of the graft's.
+void FrameEdit::make_parts(const Built& base, Built& out) {
+    for (const SpicNode& v : m_n->nodes()) {
+        if (!upic_node(v.kind)) {
+            continue;
+        }
+        if (const auto g = m_from_graft.find(v.row); g != m_from_graft.end()) {
+            const PicturePart* src = g->second == 0 ? &m_graft->source->picture.parts.at(0)
+                                                    : part_of(m_graft->source->picture, v.name);
+            if (!src) {
+                throw emu::InputError(m_who + ": SUB-PICTURE " + v.name +
+                                      " HAS NO ARRAY IN THE FRAME IT IS TAKEN FROM");
+            }
+            m_copies.push_back(
+                UpicArray::copy(m_area, UpicArray(m_area, src->handle),
+                                {.a = out.picture.name, .b = v.name, .frame = out.picture.frame}));
+            out.picture.parts.push_back({v.row, v.name, m_copies.back().handle()});
+        } else {
+            const PicturePart* p = part_of(base.picture, v.name);
+            out.picture.parts.push_back({v.row, v.name, p->handle});
+        }
+    }
+}
+
+// Fig 3.17: the branch of `row` moved so that its pivot lies on its hinge.
+void FrameEdit::place(const Built& out, int row) const {
+    const SpicArray& n = *m_n;
+    const int owner = spic_ops::hinge_owner(n, row);
+    const SpicNode v = n.node(row);
+    const PicturePart* vp = part_of(out.picture, v.name);
+    if (!vp) {
+        return; // a label: its sons are placed on their own hinges
+    }
+    const PicturePart* op = part_of(out.picture, n.node(owner).name);
+    const UpicArray o(m_area, op->handle);
+    if (v.hinge < 2 || v.hinge > o.hinges_used() + 1) {
+        throw emu::InputError(m_who + ": HINGE " + std::to_string(v.hinge) + " OF " + v.name +
+                              " IS NOT A HINGE OF " + op->b + " (ROWS 2-" +
+                              std::to_string(o.hinges_used() + 1) + ")");
+    }
+    const UpicPoint h = o.point(v.hinge);
+    const UpicPoint p = UpicArray(m_area, vp->handle).point(UpicArray::pivot_row);
+    for (const int r : spic_ops::branch_rows(n, row)) {
+        if (const PicturePart* q = part_of(out.picture, n.node(r).name)) {
+            UpicArray u(m_area, q->handle);
+            upic_ops::translate(u, h.x - p.x, h.y - p.y);
+        }
+    }
+}
+
+Built FrameEdit::run(Built& base) {
+    m_n = SpicArray::create(
+        m_area, m_s.temp_name(),
+        static_cast<std::uint16_t>(m_t.last_row() + static_cast<int>(m_graft_rows.size()) + 8));
     try {
-        std::map<int, int> m; // base row -> new row
-        auto put_graft = [&](int father) {
-            if (!src_tree) {
-                graft_root =
-                    emit(n, father, graft->upic.b, graft->upic.a, SpicRowKind::upic, hinge);
-                from_graft[graft_root] = 0;
-                return graft_root;
-            }
-            std::map<int, int> gm;
-            for (const int r : graft_rows) {
-                const SpicNode g = src_tree->node(r);
-                const bool root = r == graft->root;
-                const int row = emit(n, root ? father : gm.at(g.father), g.name, g.a_name, g.kind,
-                                     root ? hinge : g.hinge);
-                gm[r] = row;
-                from_graft[row] = r;
-            }
-            graft_root = gm.at(graft->root);
-            return graft_root;
-        };
-        for (const SpicNode& b : t.nodes()) {
-            const bool replaced =
-                b.row == xn->row && (what == Edit::replace_node || what == Edit::replace_branch);
-            if (skip.count(b.row) != 0 && !replaced) {
-                continue;
-            }
-            const int father = b.father == 0 ? 0 : m.at(b.father);
-            if (replaced) {
-                m[b.row] = put_graft(father);
-                continue;
-            }
-            const int row = emit(n, father, b.name, b.a_name, b.kind, b.hinge);
-            m[b.row] = row;
-            from_base[row] = b.row;
-        }
-        if (what == Edit::add_son) {
-            (void)put_graft(m.at(xn->row)); // the youngest son of X
-        }
-        // The arrays of a frame are named by B: B names must differ.
-        std::set<std::string> names;
-        for (const SpicNode& v : n.nodes()) {
-            if (upic_node(v.kind) && !names.insert(v.name).second) {
-                throw emu::InputError(who + ": SUB-PICTURE " + v.name +
-                                      " WOULD BE IN THE FRAME TWICE");
-            }
-        }
-        // The base frame's arrays that stay; the others go before the copies are made.
-        CompletedPicture kept{.name = base.picture.name, .frame = base.picture.frame, .parts = {}};
-        for (const PicturePart& p : base.picture.parts) {
-            const auto stays = std::find_if(from_base.begin(), from_base.end(), [&](const auto& r) {
-                return t.node(r.second).name == p.b;
-            });
-            if (stays != from_base.end()) {
-                kept.parts.push_back(p);
-            } else {
-                area.free(p.handle);
-            }
-        }
-        base.picture.parts = kept.parts;
+        emit_tree();
+        check_names();
+        keep_base_parts(base);
         Built out;
         out.picture = {.name = base.picture.name, .frame = base.picture.frame, .parts = {}};
-        for (const SpicNode& v : n.nodes()) {
-            if (!upic_node(v.kind)) {
-                continue;
-            }
-            if (const auto g = from_graft.find(v.row); g != from_graft.end()) {
-                const PicturePart* src = g->second == 0 ? &graft->source->picture.parts.at(0)
-                                                        : part_of(graft->source->picture, v.name);
-                if (!src) {
-                    throw emu::InputError(who + ": SUB-PICTURE " + v.name +
-                                          " HAS NO ARRAY IN THE FRAME IT IS TAKEN FROM");
-                }
-                copies.push_back(UpicArray::copy(
-                    area, UpicArray(area, src->handle),
-                    {.a = out.picture.name, .b = v.name, .frame = out.picture.frame}));
-                out.picture.parts.push_back({v.row, v.name, copies.back().handle()});
-            } else {
-                const PicturePart* p = part_of(base.picture, v.name);
-                out.picture.parts.push_back({v.row, v.name, p->handle});
+        make_parts(base, out);
+        // The graft's root pivot onto its hinge; for a node replaced alone, X's sons onto the
+        // replacement's hinges (their HFN kept).
+        if (m_graft_root != 0 && m_graft_root != SpicArray::principal_row) {
+            place(out, m_graft_root);
+        }
+        if (m_what == Edit::replace_node) {
+            for (const SpicNode& son : m_n->sons(m_graft_root)) {
+                place(out, son.row);
             }
         }
-        // Fig 3.17: the graft's root pivot onto its hinge; for a node replaced alone, X's sons
-        // onto the replacement's hinges (their HFN kept).
-        auto place = [&](int row, const std::vector<int>& moved) {
-            const int owner = spic_ops::hinge_owner(n, row);
-            const SpicNode v = n.node(row);
-            const PicturePart* vp = part_of(out.picture, v.name);
-            if (!vp) {
-                return; // a label: its sons are placed on their own hinges
-            }
-            const PicturePart* op = part_of(out.picture, n.node(owner).name);
-            const UpicArray o(area, op->handle);
-            if (v.hinge < 2 || v.hinge > o.hinges_used() + 1) {
-                throw emu::InputError(who + ": HINGE " + std::to_string(v.hinge) + " OF " + v.name +
-                                      " IS NOT A HINGE OF " + op->b + " (ROWS 2-" +
-                                      std::to_string(o.hinges_used() + 1) + ")");
-            }
-            const UpicPoint h = o.point(v.hinge);
-            const UpicPoint p = UpicArray(area, vp->handle).point(UpicArray::pivot_row);
-            for (const int r : moved) {
-                if (const PicturePart* q = part_of(out.picture, n.node(r).name)) {
-                    UpicArray u(area, q->handle);
-                    upic_ops::translate(u, h.x - p.x, h.y - p.y);
-                }
-            }
-        };
-        if (graft_root != 0 && graft_root != SpicArray::principal_row) {
-            place(graft_root, spic_ops::branch_rows(n, graft_root));
-        }
-        if (what == Edit::replace_node) {
-            for (const SpicNode& son : n.sons(graft_root)) {
-                place(son.row, spic_ops::branch_rows(n, son.row));
-            }
-        }
-        out.tree = n.handle();
+        out.tree = m_n->handle();
         out.own_tree = true;
         out.ignored = base.ignored;
         out.points = base.points;
         if (base.own_tree) {
-            SpicArray(area, *base.tree).free_arrays();
+            SpicArray(m_area, *base.tree).free_arrays();
         }
         base.tree.reset();
         base.own_tree = false;
         base.picture.parts.clear(); // now the result's
         return out;
     } catch (...) {
-        for (const UpicArray& c : copies) {
-            area.free(c.handle());
+        for (const UpicArray& c : m_copies) {
+            m_area.free(c.handle());
         }
-        n.free_arrays();
+        m_n->free_arrays();
         throw;
     }
 }
 
+Built edit_frame(State& s, Built& base, const std::string& x, Edit what, const Graft* graft,
+                 const std::string& who) {
+    return FrameEdit(s, base, x, what, graft, who).run(base);
+}
+
 } // namespace
 
-Built State::structural(const Node& node, int k, const std::string& name, std::uint16_t frame) {
-    const SequenceEntry e = entry(node);
-    Built base = build(node.subs[0], k, name, frame);
+void picture_source(State& s, const Node& node, Built& source, Graft& g) {
+    if (node.pic_spic) {
+        source = s.spic_picture(SpicArray(s.area, *node.pic_spic), s.temp_name(), 1);
+        g.root = SpicArray::principal_row;
+    } else {
+        source = s.upic_picture(UpicArray(s.area, *node.upic_x), s.temp_name(), 1);
+        g.upic = node.pic;
+    }
+    g.source = &source;
+}
+
+void sequence_source(State& s, const Node& node, int k, const std::string& y, Built& source,
+                     Graft& g, const std::string& who) {
+    const Node& ys = *s.nodes[node.subs[1]];
+    const int j = (k - node.first) % ys.count + 1; // SEQ-Y's frames, cycled
+    source = s.build(node.subs[1], j, s.temp_name(), 1);
+    g.source = &source;
+    if (!source.tree) {
+        throw emu::InputError(who + ": FRAME " + std::to_string(j) + " OF SEQ-Y " + ys.name +
+                              " IS UNSTRUCTURED");
+    }
+    if (y.empty()) {
+        g.root = SpicArray::principal_row; // "which may in fact be the entire SPIC"
+        return;
+    }
+    const auto yn = SpicArray(s.area, *source.tree).find(y);
+    if (!yn) {
+        throw emu::InputError(who + ": BRANCH " + y + " IS NOT IN FRAME " + std::to_string(j) +
+                              " OF SEQ-Y " + ys.name);
+    }
+    g.root = yn->row;
+}
+
+Built structural_frame(State& s, std::size_t n, const SequenceEntry& e, int k,
+                       const std::string& name, std::uint16_t frame, PlanEdit plan) {
+    const Node& node = *s.nodes[n];
+    const std::string base_name = s.nodes[node.subs[0]]->name;
+    Built base = s.build(node.subs[0], k, name, frame);
     if (k < node.first || k > node.last) {
-        base.how = "UNCHANGED " + nodes[node.subs[0]]->name + " FRAME " + std::to_string(k) + ": " +
-                   base.how;
+        base.how = "UNCHANGED " + base_name + " FRAME " + std::to_string(k) + ": " + base.how;
         return base;
     }
     const std::string who = node.where() + ", FRAME " + std::to_string(k);
     Built source;
     try {
         if (!base.tree) {
-            throw emu::InputError(who + ": THE FRAME OF " + nodes[node.subs[0]]->name +
-                                  " IS UNSTRUCTURED");
+            throw emu::InputError(who + ": THE FRAME OF " + base_name + " IS UNSTRUCTURED");
         }
-        Graft g;
-        Edit what = Edit::delete_branch;
-        std::string x = e.name_at(2);
-        auto picture_source = [&]() {
-            if (node.pic_spic) {
-                source = spic_picture(SpicArray(area, *node.pic_spic), temp_name(), 1);
-                g.root = SpicArray::principal_row;
-            } else {
-                source = upic_picture(UpicArray(area, *node.upic_x), temp_name(), 1);
-                g.upic = node.pic;
-            }
-            g.source = &source;
-        };
-        auto sequence_source = [&](const std::string& y) {
-            const Node& ys = *nodes[node.subs[1]];
-            const int j = (k - node.first) % ys.count + 1; // SEQ-Y's frames, cycled
-            source = build(node.subs[1], j, temp_name(), 1);
-            g.source = &source;
-            if (!source.tree) {
-                throw emu::InputError(who + ": FRAME " + std::to_string(j) + " OF SEQ-Y " +
-                                      ys.name + " IS UNSTRUCTURED");
-            }
-            if (y.empty()) {
-                g.root = SpicArray::principal_row; // "which may in fact be the entire SPIC"
-                return;
-            }
-            const auto yn = SpicArray(area, *source.tree).find(y);
-            if (!yn) {
-                throw emu::InputError(who + ": BRANCH " + y + " IS NOT IN FRAME " +
-                                      std::to_string(j) + " OF SEQ-Y " + ys.name);
-            }
-            g.root = yn->row;
-        };
-        switch (e.code) {
-        case SequenceCode::SSDP:
-            break;
-        case SequenceCode::SSAP:
-            picture_source();
-            what = Edit::add_son;
-            g.hinge = e.hinge_at(6);
-            break;
-        case SequenceCode::SSRP: {
-            picture_source();
-            what = (e.p & ssrp_replace_branch_x) != 0 ? Edit::replace_branch : Edit::replace_node;
-            g.whole_branch = (e.p & ssrp_take_branch_y) != 0;
-            g.hinge = e.hinge_at(7);
-            const std::string y = e.name_at(6);
-            if (!y.empty()) {
-                if (g.root == 0) {
-                    if (y != node.pic.b) {
-                        throw emu::InputError(who + ": NODE " + y + " IS NOT IN UPIC " +
-                                              node.pic.a + "." + node.pic.b);
-                    }
-                } else {
-                    const auto yn = SpicArray(area, *source.tree).find(y);
-                    if (!yn) {
-                        throw emu::InputError(who + ": NODE " + y + " IS NOT IN SPIC " +
-                                              node.pic.a);
-                    }
-                    g.root = yn->row;
-                }
-            }
-            break;
-        }
-        case SequenceCode::SSRS:
-            sequence_source(e.name_at(4));
-            what = Edit::replace_branch;
-            g.hinge = e.hinge_at(6);
-            break;
-        default: // SSAS
-            sequence_source(e.name_at(4));
-            what = Edit::add_son;
-            g.hinge = e.hinge_at(6);
-            break;
-        }
+        const StructuralEdit edit = plan(s, node, e, k, source, who);
         Built out =
-            edit_frame(*this, base, x, what, e.code == SequenceCode::SSDP ? nullptr : &g, who);
-        out.how = std::string(sequence_mnemonic(e.code)) + " OF " + nodes[node.subs[0]]->name +
-                  " FRAME " + std::to_string(k) + ": " + base.how;
-        release(source);
+            edit_frame(s, base, e.name_at(2), edit.what, edit.grafts ? &edit.graft : nullptr, who);
+        out.how = std::string(sequence_mnemonic(e.code)) + " OF " + base_name + " FRAME " +
+                  std::to_string(k) + ": " + base.how;
+        s.release(source);
         return out;
     } catch (...) {
-        release(source);
-        release(base);
+        s.release(source);
+        s.release(base);
         throw;
     }
 }
