@@ -6,8 +6,9 @@
 #include "devices/display_2250/display_2250.h"
 #include "emulator/channel/channel.h"
 #include "emulator/core/host_file.h"
-#include "frontend/cmd_display_view.h"
+#include "emulator/core/time_text.h"
 #include "emulator/storage/core_storage.h"
+#include "frontend/cmd_display_view.h"
 
 #include <charconv>
 #include <iomanip>
@@ -24,15 +25,12 @@ constexpr std::uint32_t image_at = 0x1000;
 constexpr std::uint32_t storage_bytes = 65'536;
 
 std::string microseconds(Ticks ns) {
-    std::ostringstream out;
-    out << ns / 1'000 << '.' << std::setw(3) << std::setfill('0') << ns % 1'000 << " us";
-    return out.str();
+    return emu::us_text(ns) + " us";
 }
 
 std::string hertz(std::uint32_t millihertz) {
     std::ostringstream out;
-    out << millihertz / 1'000 << '.' << std::setw(3) << std::setfill('0') << millihertz % 1'000
-        << " Hz";
+    out << emu::decimal_text(millihertz, 3, 3) << " Hz";
     return out.str();
 }
 

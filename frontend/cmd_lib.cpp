@@ -10,6 +10,7 @@
 #include "animsys/core/sequence_table.h"
 #include "animsys/library/libraries.h"
 #include "emulator/core/error.h"
+#include "emulator/core/time_text.h"
 
 #include <algorithm>
 #include <array>
@@ -72,13 +73,9 @@ constexpr std::array<LibraryId, anim::library_count> every_library{
     LibraryId::act,  LibraryId::tcc,  LibraryId::rscc, LibraryId::cit,
     LibraryId::scnt, LibraryId::work, LibraryId::xref};
 
-// "12.345 ms", from integer nanoseconds (time is never a float).
+// "12.345 MS", the microseconds cut off below.
 std::string ms_text(Ticks ns) {
-    char text[40];
-    std::snprintf(text, sizeof text, "%llu.%03llu MS",
-                  static_cast<unsigned long long>(ns / 1'000'000),
-                  static_cast<unsigned long long>(ns / 1'000 % 1'000));
-    return text;
+    return emu::ms_text(ns, 3, emu::Rounding::down) + " MS";
 }
 
 std::uint16_t spec_h(const IndexRow& row, std::size_t offset) {

@@ -4,6 +4,7 @@
 #include "frontend/cmd_plot.h"
 
 #include "devices/plotter_835/plot_controller.h"
+#include "emulator/core/time_text.h"
 #include "frontend/film/film_writer.h"
 
 #include <charconv>
@@ -28,9 +29,7 @@ std::optional<int> parse_int(std::string_view text) {
 }
 
 std::string ms(Ticks ns) {
-    std::ostringstream out;
-    out << std::fixed << std::setprecision(3) << static_cast<double>(ns) / ns_per_ms << " ms";
-    return out.str();
+    return emu::ms_text(ns) + " ms";
 }
 
 } // namespace

@@ -8,6 +8,7 @@
 #include "animsys/library/libraries.h"
 #include "emulator/core/error.h"
 #include "emulator/core/host_file.h"
+#include "emulator/core/time_text.h"
 #include "emulator/dasd/image_volume_store.h"
 #include "frontend/commands.h"
 #include "frontend/film/film_writer.h"
@@ -205,13 +206,13 @@ int run_command(Args args) {
     write_core_map(out / "core_map_end.png", report.at_end);
     write_text(out / "listing.txt", paper.str());
     std::ostringstream text;
-    text << "LIBRARIES FORMATTED ON ANIM01 IN " << static_cast<double>(format_ns) / 1e6
+    text << "LIBRARIES FORMATTED ON ANIM01 IN " << emu::ms_significant_text(format_ns)
          << " MS (EMULATED)\n\n"
          << report.text() << "\nCORE " << report.busiest.when << ":\n"
          << report.busiest.text;
     write_text(out / "report.txt", text.str());
 
-    std::cout << "\nLIBRARIES FORMATTED ON ANIM01 IN " << static_cast<double>(format_ns) / 1e6
+    std::cout << "\nLIBRARIES FORMATTED ON ANIM01 IN " << emu::ms_significant_text(format_ns)
               << " MS (EMULATED)\n\n"
               << report.text() << "\nreport (with the core map): " << (out / "report.txt").string()
               << "\n1403 printer output: " << (out / "listing.txt").string()

@@ -11,6 +11,7 @@
 #include "animsys/core/spic_array.h"
 #include "animsys/library/libraries.h"
 #include "emulator/core/error.h"
+#include "emulator/core/time_text.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -838,9 +839,7 @@ LoadReport Loader::run() {
 }
 
 std::string ms(emu::Ticks ns) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3f ms", static_cast<double>(ns) / 1e6);
-    return text;
+    return emu::ms_text(ns) + " ms";
 }
 
 } // namespace

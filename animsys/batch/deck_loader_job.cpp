@@ -5,6 +5,7 @@
 #include "animsys/batch/deck_loader.h"
 #include "animsys/jobs/printer_listing.h"
 #include "emulator/core/error.h"
+#include "emulator/core/time_text.h"
 #include "emulator/supervisor/channel_program.h"
 #include "emulator/text/ebcdic.h"
 
@@ -17,9 +18,7 @@ namespace anim::batch {
 namespace {
 
 std::string ms(emu::Ticks ns) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3f ms", static_cast<double>(ns) / 1e6);
-    return text;
+    return emu::ms_text(ns) + " ms";
 }
 
 } // namespace

@@ -2,6 +2,7 @@
 #include "animsys/display/buffer_loads.h"
 
 #include "emulator/core/error.h"
+#include "emulator/core/time_text.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -11,12 +12,6 @@ namespace anim {
 namespace {
 
 constexpr std::uint32_t block_bytes = 3520; // RECFM F 3520, as the libraries (layouts.md 12)
-
-std::string ms(emu::Ticks ns) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3f", static_cast<double>(ns) / 1e6);
-    return text;
-}
 
 } // namespace
 
@@ -43,16 +38,16 @@ std::string Playback::text() const {
     char line[200];
     std::snprintf(line, sizeof line,
                   "  %zu BUFFER LOADS, %d ON TIME; SLOWEST READ AND LOAD %s MS (A FRAME HAS %s); "
-                  "%llu.%03llu FRAMES A SECOND ACHIEVED\n",
-                  frames.size(), on_time(), ms(slowest).c_str(),
-                  ms(1'000'000'000 / std::max(frames_per_second, 1)).c_str(),
-                  static_cast<unsigned long long>(achieved_millihertz() / 1000),
-                  static_cast<unsigned long long>(achieved_millihertz() % 1000));
+                  "%s FRAMES A SECOND ACHIEVED\n",
+                  frames.size(), on_time(), emu::ms_text(slowest).c_str(),
+                  emu::ms_text(1'000'000'000 / std::max(frames_per_second, 1)).c_str(),
+                  emu::decimal_text(achieved_millihertz(), 3, 3).c_str());
     out += line;
     for (const PlayedFrame& f : frames) {
-        std::snprintf(line, sizeof line, "  %-16s %5u BYTES  READ %8s MS  LOAD %7s MS  %s\n",
-                      f.label.c_str(), f.bytes, ms(f.read_ns).c_str(), ms(f.load_ns).c_str(),
-                      f.late_ns == 0 ? "ON TIME" : ("LATE " + ms(f.late_ns) + " MS").c_str());
+        std::snprintf(
+            line, sizeof line, "  %-16s %5u BYTES  READ %8s MS  LOAD %7s MS  %s\n", f.label.c_str(),
+            f.bytes, emu::ms_text(f.read_ns).c_str(), emu::ms_text(f.load_ns).c_str(),
+            f.late_ns == 0 ? "ON TIME" : ("LATE " + emu::ms_text(f.late_ns) + " MS").c_str());
         out += line;
     }
     return out;
@@ -65,13 +60,13 @@ BufferLoads::BufferLoads(emu::DatasetServices& services, int drive) : m_services
     } catch (const emu::InputError&) {
         services.allocate(drive, dsname,
                           emu::dasd::DatasetAttributes{.dsorg = emu::dasd::dsorg_ps,
-                                                  .recfm = emu::dasd::recfm_f,
-                                                  .lrecl = block_bytes,
-                                                  .blksize = block_bytes},
+                                                       .recfm = emu::dasd::recfm_f,
+                                                       .lrecl = block_bytes,
+                                                       .blksize = block_bytes},
                           emu::dasd::SpaceRequest{.unit = emu::dasd::SpaceUnit::tracks,
-                                             .primary = 10,
-                                             .secondary = 10,
-                                             .directory_blocks = 0});
+                                                  .primary = 10,
+                                                  .secondary = 10,
+                                                  .directory_blocks = 0});
         m_handle = services.open(dsname);
     }
 }

@@ -5,10 +5,10 @@
 
 #include "animsys/core/upic_array.h"
 #include "devices/display_2250/display_2250_font.h"
+#include "emulator/core/time_text.h"
 #include "emulator/text/ebcdic.h"
 
 #include <array>
-#include <iomanip>
 #include <sstream>
 
 namespace anim {
@@ -116,9 +116,7 @@ private:
 };
 
 std::string microseconds(emu::Ticks ns) {
-    std::ostringstream out;
-    out << ns / 1'000 << '.' << std::setw(3) << std::setfill('0') << ns % 1'000 << " us";
-    return out.str();
+    return emu::us_text(ns) + " us";
 }
 
 const char* end_text(dev::RegenerationEnd why) {
@@ -164,8 +162,7 @@ std::string PictureReport::text() const {
         << "  load          " << microseconds(load_ns) << " (07, 01, 27 on the channel)\n"
         << "  regeneration  " << microseconds(regeneration_ns) << " a pass, " << strokes
         << " strokes, ended by " << end_text(ended_by) << "\n"
-        << "  refresh       " << refresh_millihertz / 1'000 << '.' << std::setw(3)
-        << std::setfill('0') << refresh_millihertz % 1'000 << " Hz (every "
+        << "  refresh       " << emu::decimal_text(refresh_millihertz, 3, 3) << " Hz (every "
         << microseconds(refresh_period_ns) << "), "
         << (flicker ? "FLICKERS (slower than 30 Hz)" : "no flicker") << "\n";
     return out.str();

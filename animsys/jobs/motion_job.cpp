@@ -7,6 +7,7 @@
 #include "animsys/core/upic_array.h"
 #include "animsys/jobs/printer_listing.h"
 #include "animsys/sequence/sequence_frames.h"
+#include "emulator/core/time_text.h"
 #include "emulator/datasets/pack_segment_library.h"
 #include "emulator/graphics/display_library.h"
 #include "emulator/plotting/calcomp_library.h"
@@ -29,12 +30,6 @@ constexpr SegmentPlan segment_plan[] = {
     {"MAP", 2'048}, {"PLAY", 14'336}, {"FILM", 12'288}, {"REPORT", 2'048}};
 constexpr std::uint32_t report_line_buffer = 1'024;
 constexpr std::uint32_t report_ccw_area = 1'160;
-
-std::string ms(emu::Ticks ns) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3f", static_cast<double>(ns) / 1e6);
-    return text;
-}
 
 // A SPIC and its UPICs from the libraries into core, as they are stored (the rest pose).
 struct StoredPicture {
@@ -126,13 +121,14 @@ std::string MotionJobReport::frame_table() const {
                       "BYTES  LOAD MS  REGEN MS  REFRESH HZ  FLICKER  24/S\n";
     char line[200];
     for (const FrameFigures& f : frames) {
-        std::snprintf(
-            line, sizeof line, "%-6s  %5d  %-29s  %6d  %8s  %7s  %5u  %7s  %8s  %10.1f  %-7s  %s\n",
-            f.sequence.c_str(), f.frame, f.how.substr(0, 29).c_str(), f.points,
-            ms(f.generation_ns).c_str(), ms(f.display.cpu_ns).c_str(), f.display.buffer_bytes,
-            ms(f.display.load_ns).c_str(), ms(f.display.regeneration_ns).c_str(),
-            static_cast<double>(f.display.refresh_millihertz) / 1000.0,
-            f.display.flicker ? "YES" : "NO", f.within_24() ? "YES" : "NO");
+        std::snprintf(line, sizeof line,
+                      "%-6s  %5d  %-29s  %6d  %8s  %7s  %5u  %7s  %8s  %10s  %-7s  %s\n",
+                      f.sequence.c_str(), f.frame, f.how.substr(0, 29).c_str(), f.points,
+                      emu::ms_text(f.generation_ns).c_str(), emu::ms_text(f.display.cpu_ns).c_str(),
+                      f.display.buffer_bytes, emu::ms_text(f.display.load_ns).c_str(),
+                      emu::ms_text(f.display.regeneration_ns).c_str(),
+                      emu::decimal_text(f.display.refresh_millihertz, 3, 1).c_str(),
+                      f.display.flicker ? "YES" : "NO", f.within_24() ? "YES" : "NO");
         out += line;
     }
     if (!frames.empty()) {
@@ -150,7 +146,7 @@ std::string MotionJobReport::frame_table() const {
                       "%zu FRAMES. SLOWEST %s FRAME %d: %s MS TO COMPUTE, BUILD AND LOAD "
                       "(24 A SECOND ALLOWS 41.667). LARGEST BUFFER LOAD %u BYTES.\n",
                       frames.size(), slowest->sequence.c_str(), slowest->frame,
-                      ms(slowest->frame_ns()).c_str(), biggest->display.buffer_bytes);
+                      emu::ms_text(slowest->frame_ns()).c_str(), biggest->display.buffer_bytes);
         out += line;
         out += in_time == frames.size()
                    ? "24 FRAMES A SECOND WAS WITHIN REACH OF THE 360/44 FOR EVERY FRAME.\n"
@@ -183,9 +179,9 @@ std::string MotionJobReport::text() const {
     for (const std::string& s : segments) {
         out += "  " + s + "\n";
     }
-    out += "PLAY PASS " + ms(play_ns) + " MS, FILM PASS " + ms(film_ns) + " MS, PRINTING " +
-           ms(printing_ns) + " MS, WHOLE JOB " + ms(elapsed_ns) + " MS; CPU " + ms(cpu_ns) +
-           " MS (EMULATED)\n";
+    out += "PLAY PASS " + emu::ms_text(play_ns) + " MS, FILM PASS " + emu::ms_text(film_ns) +
+           " MS, PRINTING " + emu::ms_text(printing_ns) + " MS, WHOLE JOB " +
+           emu::ms_text(elapsed_ns) + " MS; CPU " + emu::ms_text(cpu_ns) + " MS (EMULATED)\n";
     return out;
 }
 
@@ -355,7 +351,8 @@ MotionJobReport run_motion_job(emu::Installation& m, emu::DatasetServices& servi
         const emu::SegmentStats& st = m.overlays().stats(id);
         report.segments.push_back(m.overlays().image(id).name + ": " +
                                   std::to_string(m.overlays().image(id).bytes.size()) + " BYTES, " +
-                                  std::to_string(st.loads) + " LOADS, " + ms(st.load_ns) + " MS");
+                                  std::to_string(st.loads) + " LOADS, " + emu::ms_text(st.load_ns) +
+                                  " MS");
     }
     s.write_console("M44 MOTION JOB ENDED: " + std::to_string(report.frames.size()) +
                     " FRAMES SHOWN, " + std::to_string(report.film.size()) + " ON FILM");

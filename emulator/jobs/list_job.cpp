@@ -1,6 +1,7 @@
 // The demonstration job: list a card deck on the 1403; see list_job.h.
 #include "emulator/jobs/list_job.h"
 
+#include "emulator/core/time_text.h"
 #include "emulator/supervisor/channel_program.h"
 #include "emulator/text/ebcdic.h"
 
@@ -57,9 +58,7 @@ void check(const IoResult& result, const char* what) {
 }
 
 std::string ms(Ticks ns) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3f ms", static_cast<double>(ns) / 1e6);
-    return text;
+    return ms_text(ns) + " ms";
 }
 
 } // namespace

@@ -2,6 +2,7 @@
 #include "emulator/supervisor/overlay_supervisor.h"
 
 #include "emulator/core/error.h"
+#include "emulator/core/time_text.h"
 #include "emulator/text/ebcdic.h"
 
 #include <algorithm>
@@ -147,11 +148,10 @@ std::string OverlaySupervisor::report() const {
     std::string out = "  segment   bytes  entries  loads  load time (ms)\n";
     char line[128];
     for (const auto& s : m_segments) {
-        std::snprintf(line, sizeof line, "  %-8s %6zu  %7llu  %5llu  %14.3f\n",
-                      s.image.name.c_str(), s.image.bytes.size(),
-                      static_cast<unsigned long long>(s.stats.entries),
+        std::snprintf(line, sizeof line, "  %-8s %6zu  %7llu  %5llu  %14s\n", s.image.name.c_str(),
+                      s.image.bytes.size(), static_cast<unsigned long long>(s.stats.entries),
                       static_cast<unsigned long long>(s.stats.loads),
-                      static_cast<double>(s.stats.load_ns) / 1e6);
+                      ms_text(s.stats.load_ns).c_str());
         out += line;
     }
     return out;
