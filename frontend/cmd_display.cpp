@@ -5,13 +5,13 @@
 
 #include "devices/display_2250/display_2250.h"
 #include "emulator/channel/channel.h"
+#include "emulator/core/hex_text.h"
 #include "emulator/core/host_file.h"
 #include "emulator/core/time_text.h"
 #include "emulator/storage/core_storage.h"
 #include "frontend/cmd_display_view.h"
 
 #include <charconv>
-#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -62,9 +62,9 @@ const char* end_text(dev::RegenerationEnd why) {
 void print_report(const dev::Regeneration& r, std::uint64_t number, bool strokes) {
     const dev::RegenerationReport& p = r.report;
     std::cout << "regeneration " << number << " at " << microseconds(r.started_ns) << "\n"
-              << "  bytes executed    " << p.bytes_executed << " (from X'" << std::hex
-              << std::uppercase << std::setw(4) << std::setfill('0') << p.start_address << "' to X'"
-              << std::setw(4) << p.end_address << std::dec << "')\n"
+              << "  bytes executed    " << p.bytes_executed << " (from "
+              << emu::hex_constant(p.start_address, 4) << " to "
+              << emu::hex_constant(p.end_address, 4) << ")\n"
               << "  orders            " << p.orders_executed << "\n"
               << "  strokes           " << p.strokes << " (" << p.characters << " characters)\n"
               << "  regeneration time " << microseconds(p.regeneration_ns) << "\n"
@@ -77,8 +77,7 @@ void print_report(const dev::Regeneration& r, std::uint64_t number, bool strokes
     }
     for (const dev::Stroke& s : r.strokes) {
         std::cout << "    (" << s.x0 << "," << s.y0 << ")-(" << s.x1 << "," << s.y1 << ") at "
-                  << microseconds(s.at_ns) << " order X'" << std::hex << std::uppercase
-                  << std::setw(4) << std::setfill('0') << s.buffer_address << std::dec << "'"
+                  << microseconds(s.at_ns) << " order " << emu::hex_constant(s.buffer_address, 4)
                   << (s.detectable ? " detectable" : "") << "\n";
     }
 }
@@ -190,8 +189,7 @@ int display_command(Args args) {
         std::cout << "interruption from 200: " << describe(i.csw.unit) << "; sense";
         const auto& sense = display.sense_bytes();
         for (const std::uint8_t b : sense) {
-            std::cout << ' ' << std::hex << std::uppercase << std::setw(2) << std::setfill('0')
-                      << static_cast<unsigned>(b) << std::dec;
+            std::cout << ' ' << emu::hex(b, 2);
         }
         std::cout << "\n";
     }

@@ -10,6 +10,7 @@
 #include "animsys/core/sequence_table.h"
 #include "animsys/library/libraries.h"
 #include "emulator/core/error.h"
+#include "emulator/core/hex_text.h"
 #include "emulator/core/time_text.h"
 
 #include <algorithm>
@@ -95,9 +96,7 @@ std::string tape_text(const IndexRow& row) {
 }
 
 std::string hex2(std::uint8_t value) {
-    char text[8];
-    std::snprintf(text, sizeof text, "X'%02X'", value);
-    return text;
+    return emu::hex_constant(value, 2);
 }
 
 // The fullword of codes of a scene or film row (layouts.md section 11), bit 0 leftmost.
@@ -577,9 +576,7 @@ void print_row(anim::Libraries& libraries, IndexId index, const IndexRow& row, s
         out << ", USED BY " << (users.empty() ? "(none named in ANIM.XREF)" : users);
     }
     out << "\n";
-    char addr[16];
-    std::snprintf(addr, sizeof addr, "X'%08X'", row.addr);
-    out << "  ADDR      " << addr << " ";
+    out << "  ADDR      " << emu::hex_constant(row.addr, 8) << " ";
     if (row.on_tape()) {
         out << "TAPE ANIM" << (row.addr >> 16 < 10 ? "0" : "") << (row.addr >> 16) << " FILE "
             << (row.addr & 0xFFFF) << "\n";
@@ -597,19 +594,13 @@ void print_row(anim::Libraries& libraries, IndexId index, const IndexRow& row, s
         out << stream_place(row.addr, row.len, item_library(index, row.kind)) << "\n";
     }
     if (index == IndexId::scn) {
-        std::snprintf(addr, sizeof addr, "X'%08X'", row.len);
-        out << "  LEN       " << addr << " "
+        out << "  LEN       " << emu::hex_constant(row.len, 8) << " "
             << stream_place(row.len, 8 + 52U * spec_h(row, 2), LibraryId::cit)
             << ", THE CAMERA TABLE\n";
     } else {
         out << "  LEN       " << row.len << (index == IndexId::seq ? " ROW(S)" : " BYTES") << "\n";
     }
-    std::string hex;
-    for (const std::uint8_t b : row.specific) {
-        char two[4];
-        std::snprintf(two, sizeof two, "%02X", b);
-        hex += two;
-    }
+    const std::string hex = emu::hex(row.specific);
     const std::uint32_t codes = anim::get_f(std::span(row.specific).subspan(4, 4));
     std::string meaning;
     switch (index) {

@@ -10,10 +10,11 @@
 #include "animsys/core/spic_array.h"
 #include "animsys/core/upic_array.h"
 #include "emulator/core/error.h"
-#include "frontend/cmd_lib.h"
-#include "frontend/cmd_lib_decode.h"
+#include "emulator/core/hex_text.h"
 #include "emulator/hfp/hfp.h"
 #include "emulator/text/ebcdic.h"
+#include "frontend/cmd_lib.h"
+#include "frontend/cmd_lib_decode.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -74,8 +75,7 @@ void hex_dump(std::span<const std::uint8_t> bytes, std::ostream& out) {
             }
             if (at + i < bytes.size()) {
                 const std::uint8_t b = bytes[at + i];
-                std::snprintf(text, sizeof text, "%02X", b);
-                line += text;
+                line += emu::hex(b, 2);
                 const auto c = static_cast<unsigned char>(emu::ebcdic_to_ascii(b));
                 chars += c >= 0x20 && c < 0x7F ? static_cast<char>(c) : '.';
             } else {

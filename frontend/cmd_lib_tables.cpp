@@ -9,6 +9,7 @@
 #include "animsys/core/film_table.h"
 #include "animsys/core/sequence_table.h"
 #include "emulator/core/error.h"
+#include "emulator/core/hex_text.h"
 #include "frontend/cmd_lib_decode.h"
 
 #include <array>
@@ -160,8 +161,7 @@ void decode_sequence(anim::ArrayArea& area, const RawItem& item, std::ostream& o
     }
     const anim::SequenceEntry& e = entries.front();
     out << "SEQUENCE " << e.name << " (docs/layouts.md section 5)\n";
-    char code[8];
-    std::snprintf(code, sizeof code, "X'%02X'", static_cast<unsigned>(e.code));
+    const std::string code = emu::hex_constant(static_cast<unsigned>(e.code), 2);
     for (int r = 1; r <= in_core.rows_used(); ++r) {
         if (r == 1) {
             out << "ROW 1  PRIMARY  NAME " << e.name << "  CODE " << code << " "
@@ -279,10 +279,8 @@ void decode_cameras(anim::ArrayArea& area, const RawItem& item, std::ostream& ou
             continue;
         }
         const anim::CameraInstruction& c = list[next++];
-        char flags[8];
-        std::snprintf(flags, sizeof flags, "X'%02X'", c.flags);
         out << "ROW " << r << "  INSTRUCTION " << c.name << "  TRACKED " << name_or_dash(c.tracked)
-            << "  FLAGS " << flags
+            << "  FLAGS " << emu::hex_constant(c.flags, 2)
             << ((c.flags & anim::camera_tracked_fill) != 0 ? " (FILLED FROM IT)" : "") << "  F0 "
             << c.f0 << "  FF " << c.ff << "  CONT " << (c.cont ? r + 1 : 0) << "\n";
         out << "       E0  " << envelope_text(c.e0) << "\n";

@@ -16,7 +16,8 @@ m44_gtest(unit_tests unit
   unit/core_storage_test.cpp
   unit/scheduler_test.cpp
   unit/state_archive_test.cpp
-  unit/time_text_test.cpp)
+  unit/time_text_test.cpp
+  unit/hex_text_test.cpp)
 target_link_libraries(unit_tests PRIVATE m44_hfp m44_text m44_cpu m44_channel)
 
 m44_gtest(channel_tests channel

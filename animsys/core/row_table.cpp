@@ -4,6 +4,7 @@
 #include "animsys/core/row_table.h"
 
 #include "emulator/core/error.h"
+#include "emulator/core/hex_text.h"
 #include "emulator/hfp/hfp.h"
 #include "emulator/text/ebcdic.h"
 
@@ -114,13 +115,7 @@ std::string c6_display(std::span<const std::uint8_t> bytes) {
     if (is_c6_name(bytes, true, true)) {
         return c6_text(bytes);
     }
-    std::string hex = "X'";
-    char two[3];
-    for (std::uint8_t b : bytes) {
-        std::snprintf(two, sizeof two, "%02X", b);
-        hex += two;
-    }
-    return hex + "'";
+    return "X'" + emu::hex(bytes) + "'";
 }
 
 std::string item_what(ArrayKind kind, const ArrayName& name) {

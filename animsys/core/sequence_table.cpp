@@ -6,6 +6,7 @@
 #include "animsys/core/sequence_table.h"
 
 #include "emulator/core/error.h"
+#include "emulator/core/hex_text.h"
 
 #include <algorithm>
 #include <array>
@@ -232,9 +233,8 @@ SequenceEntry decode_at(std::span<const std::uint8_t> rows, const Where& where) 
     }
     const CodeSpec* spec = spec_of(primary[6]);
     if (spec == nullptr) {
-        char hex[8];
-        std::snprintf(hex, sizeof hex, "X'%02X'", primary[6]);
-        refuse(where, e.name, 1, "CODE", std::string(hex) + " is not a sequence code");
+        refuse(where, e.name, 1, "CODE",
+               emu::hex_constant(primary[6], 2) + " is not a sequence code");
     }
     e.code = spec->code;
     e.p = p_value(*spec, primary[7]);

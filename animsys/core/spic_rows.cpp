@@ -1,19 +1,14 @@
 // The SPIC array's rows decoded and checked; see spic_rows.h (docs/layouts.md section 3).
 #include "animsys/core/spic_rows.h"
 
+#include "emulator/core/hex_text.h"
+
 #include <algorithm>
-#include <cstdio>
 
 namespace anim::spic_rows {
 
 std::string hex(std::span<const std::uint8_t> bytes) {
-    std::string text = "X'";
-    char two[3];
-    for (const std::uint8_t b : bytes) {
-        std::snprintf(two, sizeof two, "%02X", b);
-        text += two;
-    }
-    return text + "'";
+    return "X'" + emu::hex(bytes) + "'";
 }
 
 // A name as section 1 writes it: one to six of A-Z then A-Z or 0-9, padded with blanks.

@@ -4,6 +4,7 @@
 #include "devices/disk_2314/ckd_image.h"
 
 #include "emulator/core/error.h"
+#include "emulator/core/hex_text.h"
 
 #include <algorithm>
 #include <array>
@@ -287,10 +288,8 @@ CkdImage CkdImage::open(const std::filesystem::path& path, Access access) {
              ", a 2314 track slot is 7680");
     }
     if (header[16] != device_type) {
-        char text[8];
-        std::snprintf(text, sizeof text, "%02X", header[16]);
-        fail(std::string("device header field device type (byte 16): X'") + text +
-             "', a 2314 is X'14'");
+        fail("device header field device type (byte 16): " + emu::hex_constant(header[16], 2) +
+             ", a 2314 is X'14'");
     }
     if (header[17] != 0 || header[18] != 0 || header[19] != 0) {
         fail("device header fields file sequence/high cylinder (bytes 17-19) are not zero: "

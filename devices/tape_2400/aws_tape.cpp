@@ -4,6 +4,7 @@
 #include "devices/tape_2400/aws_tape.h"
 
 #include "emulator/core/error.h"
+#include "emulator/core/hex_text.h"
 
 #include <array>
 #include <cerrno>
@@ -43,8 +44,7 @@ std::array<std::uint8_t, AwsTape::header_bytes> encode_header(const ChunkHeader&
 }
 
 std::string hex2(std::uint8_t value) {
-    static constexpr char digits[] = "0123456789ABCDEF";
-    return std::string{"X'"} + digits[value >> 4] + digits[value & 0x0F] + "'";
+    return emu::hex_constant(value, 2);
 }
 
 [[noreturn]] void throw_errno(const std::filesystem::path& path, const char* what) {

@@ -3,9 +3,10 @@
 // X'00C' for the reader on channel 0, unit X'0C'.
 #pragma once
 
+#include "emulator/core/hex_text.h"
+
 #include <compare>
 #include <cstdint>
-#include <cstdio>
 #include <string>
 
 namespace emu {
@@ -17,11 +18,7 @@ struct DeviceAddress {
     constexpr std::uint8_t unit() const { return static_cast<std::uint8_t>(value); }
     constexpr auto operator<=>(const DeviceAddress&) const = default;
 
-    std::string text() const {
-        char buf[8];
-        std::snprintf(buf, sizeof buf, "%03X", static_cast<unsigned>(value));
-        return buf;
-    }
+    std::string text() const { return hex(value, 3); }
 };
 
 } // namespace emu

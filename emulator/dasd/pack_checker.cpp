@@ -2,6 +2,7 @@
 #include "emulator/dasd/pack_checker.h"
 
 #include "emulator/core/error.h"
+#include "emulator/core/hex_text.h"
 #include "emulator/dasd/dscb.h"
 #include "emulator/dasd/volume.h"
 
@@ -308,10 +309,7 @@ private:
         }
     }
 
-    static std::string hex(std::uint8_t byte) {
-        const char* digits = "0123456789ABCDEF";
-        return {digits[byte >> 4], digits[byte & 15]};
-    }
+    static std::string hex(std::uint8_t byte) { return emu::hex(byte, 2); }
 
     bool check_format1(Dataset& dataset) {
         const Format1Dscb& f1 = dataset.f1;

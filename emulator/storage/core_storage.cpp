@@ -2,9 +2,9 @@
 #include "emulator/storage/core_storage.h"
 
 #include "emulator/core/error.h"
+#include "emulator/core/hex_text.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <string>
 
 namespace emu {
@@ -12,9 +12,7 @@ namespace emu {
 namespace {
 
 std::string hex_address(std::uint32_t address) {
-    char text[16];
-    std::snprintf(text, sizeof text, "X'%06X'", static_cast<unsigned>(address));
-    return text;
+    return hex_constant(address, 6);
 }
 
 } // namespace

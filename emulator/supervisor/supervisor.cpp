@@ -2,6 +2,7 @@
 #include "emulator/supervisor/supervisor.h"
 
 #include "emulator/core/error.h"
+#include "emulator/core/hex_text.h"
 #include "emulator/supervisor/channel_program.h"
 #include "emulator/text/ebcdic.h"
 
@@ -77,11 +78,9 @@ std::string IoResult::describe() const {
     }
     out += ", residual " + std::to_string(csw.count);
     if (!sense.empty()) {
-        char hex[4];
         out += ", sense";
         for (const auto b : sense) {
-            std::snprintf(hex, sizeof hex, " %02X", static_cast<unsigned>(b));
-            out += hex;
+            out += " " + hex(b, 2);
         }
     }
     return out;

@@ -3,7 +3,9 @@
 // the Unicode Standard, chapter 3, table 3-7 (well-formed UTF-8 byte sequences).
 #include "emulator/text/ebcdic.h"
 
-#include <cstdio>
+#include "emulator/core/hex_text.h"
+
+#include <span>
 
 namespace emu {
 namespace {
@@ -82,17 +84,7 @@ void append_utf8(std::string& out, char32_t code_point) {
 }
 
 std::string hex_bytes(std::string_view bytes) {
-    std::string out;
-    for (char c : bytes) {
-        char buffer[4];
-        std::snprintf(buffer, sizeof buffer, "%02X",
-                      static_cast<unsigned>(static_cast<std::uint8_t>(c)));
-        if (!out.empty()) {
-            out.push_back(' ');
-        }
-        out += buffer;
-    }
-    return out;
+    return hex(std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()), " ");
 }
 
 } // namespace
@@ -143,10 +135,8 @@ std::string describe_ebcdic_error(const EbcdicConversion& conversion) {
     case EbcdicError::none:
         break;
     case EbcdicError::unmappable_character: {
-        char code[16];
-        std::snprintf(code, sizeof code, "U+%04X",
-                      static_cast<unsigned>(conversion.bad_code_point));
-        return "character '" + conversion.bad_char + "' (" + code + ") has no EBCDIC code";
+        return "character '" + conversion.bad_char + "' (U+" + hex(conversion.bad_code_point, 4) +
+               ") has no EBCDIC code";
     }
     case EbcdicError::malformed_utf8:
         // Hex rather than the raw bytes keeps the message itself valid UTF-8.

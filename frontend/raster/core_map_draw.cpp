@@ -2,11 +2,11 @@
 // storage maps of the period draw it (low addresses at the top).
 #include "frontend/raster/core_map_draw.h"
 
+#include "emulator/core/hex_text.h"
 #include "frontend/raster/panel_draw.h"
 
 #include <algorithm>
 #include <array>
-#include <cstdio>
 #include <string>
 
 namespace emu::front {
@@ -98,9 +98,7 @@ std::vector<Span> by_block(const Column& column, const std::vector<CoreMapBand>&
 }
 
 std::string hex5(std::uint32_t v) {
-    char text[16];
-    std::snprintf(text, sizeof text, "%05X", v);
-    return text;
+    return emu::hex(v, 5);
 }
 
 // Text cut to at most `width_px` at that height.
