@@ -16,16 +16,20 @@ constexpr std::size_t slot(IndexId index) {
     return static_cast<std::size_t>(index) - 1;
 }
 
-const emu::dasd::DatasetAttributes item_attributes{
-    .dsorg = emu::dasd::dsorg_ps, .recfm = emu::dasd::recfm_f, .lrecl = block_bytes, .blksize = block_bytes};
+const emu::dasd::DatasetAttributes item_attributes{.dsorg = emu::dasd::dsorg_ps,
+                                                   .recfm = emu::dasd::recfm_f,
+                                                   .lrecl = block_bytes,
+                                                   .blksize = block_bytes};
 const emu::dasd::DatasetAttributes index_attributes{.dsorg = emu::dasd::dsorg_ps,
-                                               .recfm = emu::dasd::recfm_f | emu::dasd::recfm_blocked,
-                                               .lrecl = index_row_bytes,
-                                               .blksize = block_bytes};
+                                                    .recfm = emu::dasd::recfm_f |
+                                                             emu::dasd::recfm_blocked,
+                                                    .lrecl = index_row_bytes,
+                                                    .blksize = block_bytes};
 const emu::dasd::DatasetAttributes seq_attributes{.dsorg = emu::dasd::dsorg_ps,
-                                             .recfm = emu::dasd::recfm_f | emu::dasd::recfm_blocked,
-                                             .lrecl = seq_row_bytes,
-                                             .blksize = block_bytes};
+                                                  .recfm =
+                                                      emu::dasd::recfm_f | emu::dasd::recfm_blocked,
+                                                  .lrecl = seq_row_bytes,
+                                                  .blksize = block_bytes};
 
 constexpr std::array<LibraryId, library_count> every_library{
     LibraryId::upic, LibraryId::spic, LibraryId::seq,  LibraryId::angt,
@@ -103,11 +107,11 @@ void Libraries::format(const LibrarySpace& space) {
         }
     }
     const emu::dasd::SpaceRequest index_space{.unit = emu::dasd::SpaceUnit::tracks,
-                                         .primary = space.index_tracks,
-                                         .secondary = space.index_secondary};
+                                              .primary = space.index_tracks,
+                                              .secondary = space.index_secondary};
     const emu::dasd::SpaceRequest library_space{.unit = emu::dasd::SpaceUnit::tracks,
-                                           .primary = space.library_tracks,
-                                           .secondary = space.library_secondary};
+                                                .primary = space.library_tracks,
+                                                .secondary = space.library_secondary};
     for (const IndexId index : all_indexes) {
         m_services.allocate(m_drive, index_dsname(index), index_attributes, index_space);
     }
@@ -209,6 +213,23 @@ void Libraries::patch_table(emu::DatasetHandle h, std::uint32_t block,
     }
 }
 
+void Libraries::walk_rows(emu::DatasetHandle h, const ControlRow& control, Bytes block0,
+                          const RowVisit& visit) {
+    Bytes block = std::move(block0);
+    std::uint32_t in_hand = 0;
+    for (std::uint32_t r = 1; r < control.rows; ++r) {
+        if (r / rows_per_block != in_hand) {
+            in_hand = r / rows_per_block;
+            block = read_table_block(h, in_hand);
+        }
+        if (!visit(
+                std::span(block).subspan((r % rows_per_block) * index_row_bytes, index_row_bytes),
+                r)) {
+            return;
+        }
+    }
+}
+
 ControlRow Libraries::read_control(emu::DatasetHandle h, const std::string& dsname,
                                    const std::string& short_name, Bytes* block0) {
     Bytes block = read_table_block(h, 0);
@@ -257,24 +278,18 @@ Libraries::Search Libraries::search(IndexId index, const std::string& name,
     Search out;
     const emu::DatasetHandle h = handle(index);
     out.control = read_control(h, dsname, index_short_name(index), &out.block0);
-    Bytes block = out.block0;
-    std::uint32_t in_hand = 0;
-    for (std::uint32_t r = 1; r < out.control.rows; ++r) {
-        if (r / rows_per_block != in_hand) {
-            in_hand = r / rows_per_block;
-            block = read_table_block(h, in_hand);
-        }
-        const auto bytes =
-            std::span(block).subspan((r % rows_per_block) * index_row_bytes, index_row_bytes);
-        if (row_unused(bytes) || (bytes[13] & row_free) != 0) {
-            continue;
-        }
-        if (std::equal(n1.begin(), n1.end(), bytes.begin()) &&
-            std::equal(n2.begin(), n2.end(), bytes.begin() + 6)) {
-            out.found = decode_index_row(bytes, r);
-            break;
-        }
-    }
+    walk_rows(h, out.control, out.block0,
+              [&](std::span<const std::uint8_t> bytes, std::uint32_t r) {
+                  if (row_unused(bytes) || (bytes[13] & row_free) != 0) {
+                      return true;
+                  }
+                  if (std::equal(n1.begin(), n1.end(), bytes.begin()) &&
+                      std::equal(n2.begin(), n2.end(), bytes.begin() + 6)) {
+                      out.found = decode_index_row(bytes, r);
+                      return false;
+                  }
+                  return true;
+              });
     return out;
 }
 
@@ -359,18 +374,12 @@ std::vector<IndexRow> Libraries::list(IndexId index) {
     Bytes block;
     const ControlRow c = read_control(h, index_dsname(index), index_short_name(index), &block);
     std::vector<IndexRow> out;
-    std::uint32_t in_hand = 0;
-    for (std::uint32_t r = 1; r < c.rows; ++r) {
-        if (r / rows_per_block != in_hand) {
-            in_hand = r / rows_per_block;
-            block = read_table_block(h, in_hand);
-        }
-        const auto bytes =
-            std::span(block).subspan((r % rows_per_block) * index_row_bytes, index_row_bytes);
+    walk_rows(h, c, std::move(block), [&](std::span<const std::uint8_t> bytes, std::uint32_t r) {
         if (!row_unused(bytes) && (bytes[13] & row_free) == 0) {
             out.push_back(decode_index_row(bytes, r));
         }
-    }
+        return true;
+    });
     return out;
 }
 

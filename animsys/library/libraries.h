@@ -15,6 +15,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -176,6 +177,11 @@ private:
     void patch_table(emu::DatasetHandle h, std::uint32_t block, std::span<const Patch> patches);
     ControlRow read_control(emu::DatasetHandle h, const std::string& dsname,
                             const std::string& short_name, Bytes* block0);
+    // Visits rows 1 to control.rows - 1 in order, reading each block as the walk enters it
+    // (block 0 is given, read with the control row); stops when `visit` returns false.
+    using RowVisit = std::function<bool(std::span<const std::uint8_t> bytes, std::uint32_t row)>;
+    void walk_rows(emu::DatasetHandle h, const ControlRow& control, Bytes block0,
+                   const RowVisit& visit);
     std::uint32_t append_row(emu::DatasetHandle h, ControlRow& control,
                              const std::array<std::uint8_t, index_row_bytes>& image);
     Search search(IndexId index, const std::string& name, const std::string& name2);

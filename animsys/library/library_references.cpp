@@ -16,16 +16,9 @@ std::vector<XrefRow> Libraries::xref_rows() {
     Bytes block;
     const ControlRow c = read_control(h, "ANIM.XREF", "XREF", &block);
     std::vector<XrefRow> out;
-    std::uint32_t in_hand = 0;
-    for (std::uint32_t r = 1; r < c.rows; ++r) {
-        if (r / rows_per_block != in_hand) {
-            in_hand = r / rows_per_block;
-            block = read_table_block(h, in_hand);
-        }
-        const auto bytes =
-            std::span(block).subspan((r % rows_per_block) * index_row_bytes, index_row_bytes);
+    walk_rows(h, c, std::move(block), [&](std::span<const std::uint8_t> bytes, std::uint32_t r) {
         if (bytes[0] == 0) {
-            continue; // never written
+            return true; // never written
         }
         XrefRow row = decode_xref_row(bytes, r);
         if (bytes[0] > 8 || bytes[13] < 1 || bytes[13] > 8) {
@@ -33,7 +26,8 @@ std::vector<XrefRow> Libraries::xref_rows() {
                                   ": an index code field is not 1-8");
         }
         out.push_back(std::move(row));
-    }
+        return true;
+    });
     return out;
 }
 
