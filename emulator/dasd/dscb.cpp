@@ -13,6 +13,90 @@ namespace {
 
 using Full = std::array<std::uint8_t, dscb_key_bytes + dscb_data_bytes>;
 
+// One description of a label's fields serves both directions, as serialize(StateArchive&)
+// does for snapshots: encoding, each call puts the value at its offset; decoding, it reads the
+// value from there. Constants (format identifiers, key fill) are put and not read back.
+class FieldCodec {
+public:
+    explicit FieldCodec(std::span<std::uint8_t> out) : m_out(out), m_in(out) {}
+    explicit FieldCodec(std::span<const std::uint8_t> in) : m_in(in) {}
+
+    void constant(std::size_t offset, std::size_t count, std::uint8_t byte) {
+        if (encoding()) {
+            std::fill_n(m_out.begin() + static_cast<std::ptrdiff_t>(offset), count, byte);
+        }
+    }
+    void field(std::size_t offset, std::uint8_t& value) {
+        if (encoding()) {
+            m_out[offset] = value;
+        } else {
+            value = m_in[offset];
+        }
+    }
+    void field(std::size_t offset, std::uint16_t& value) {
+        if (encoding()) {
+            put_u16(m_out.subspan(offset, 2), value);
+        } else {
+            value = get_u16(m_in.subspan(offset, 2));
+        }
+    }
+    void u24(std::size_t offset, std::uint32_t& value) {
+        if (encoding()) {
+            put_u24(m_out.subspan(offset, 3), value);
+        } else {
+            value = get_u24(m_in.subspan(offset, 3));
+        }
+    }
+    // Blank-padded EBCDIC, trailing blanks trimmed when read.
+    void text(std::size_t offset, std::size_t width, std::string& value) {
+        if (encoding()) {
+            const Bytes field = ebcdic_field(value, width);
+            std::copy(field.begin(), field.end(),
+                      m_out.begin() + static_cast<std::ptrdiff_t>(offset));
+        } else {
+            value = text_field(m_in.subspan(offset, width));
+        }
+    }
+    void field(std::size_t offset, Cchhr& where) {
+        field(offset, where.cylinder);
+        field(offset + 2, where.head);
+        field(offset + 4, where.record);
+    }
+    void field(std::size_t offset, Ttr& where) {
+        field(offset, where.track);
+        field(offset + 2, where.record);
+    }
+    // Year - 1900 and the day of the year; all zero is no date.
+    void field(std::size_t offset, DasdDate& date) {
+        std::uint8_t year = date.empty() ? 0 : static_cast<std::uint8_t>(date.year - 1900);
+        auto day = static_cast<std::uint16_t>(date.day);
+        field(offset, year);
+        field(offset + 1, day);
+        if (!encoding()) {
+            date = year == 0 && day == 0 ? DasdDate{} : DasdDate{1900 + year, day};
+        }
+    }
+    void field(std::size_t offset, Extent& extent) {
+        field(offset, extent.type);
+        field(offset + 1, extent.sequence);
+        field(offset + 2, extent.begin_cylinder);
+        field(offset + 4, extent.begin_head);
+        field(offset + 6, extent.end_cylinder);
+        field(offset + 8, extent.end_head);
+    }
+    void field(std::size_t offset, FreeExtent& extent) {
+        field(offset, extent.relative_track);
+        field(offset + 2, extent.cylinders);
+        field(offset + 4, extent.tracks);
+    }
+
+private:
+    bool encoding() const { return !m_out.empty(); }
+
+    std::span<std::uint8_t> m_out;
+    std::span<const std::uint8_t> m_in;
+};
+
 Full join(const DscbRecord& record) {
     Full full{};
     std::copy(record.key.begin(), record.key.end(), full.begin());
@@ -27,63 +111,105 @@ DscbRecord split(const Full& full) {
     return record;
 }
 
-std::span<std::uint8_t> at(Full& full, std::size_t offset, std::size_t size) {
-    return std::span<std::uint8_t>(full).subspan(offset, size);
-}
-std::span<const std::uint8_t> at(const Full& full, std::size_t offset, std::size_t size) {
-    return std::span<const std::uint8_t>(full).subspan(offset, size);
-}
-
-void put_text(Full& full, std::size_t offset, std::size_t width, std::string_view text) {
-    const Bytes field = ebcdic_field(text, width);
-    std::copy(field.begin(), field.end(), full.begin() + static_cast<std::ptrdiff_t>(offset));
-}
-
-void put_cchhr(std::span<std::uint8_t> out, const Cchhr& where) {
-    put_u16(out.subspan(0, 2), where.cylinder);
-    put_u16(out.subspan(2, 2), where.head);
-    out[4] = where.record;
-}
-Cchhr get_cchhr(std::span<const std::uint8_t> in) {
-    return Cchhr{get_u16(in.subspan(0, 2)), get_u16(in.subspan(2, 2)), in[4]};
-}
-
-void put_date(std::span<std::uint8_t> out, const DasdDate& date) {
-    out[0] = date.empty() ? 0 : static_cast<std::uint8_t>(date.year - 1900);
-    put_u16(out.subspan(1, 2), static_cast<std::uint16_t>(date.day));
-}
-DasdDate get_date(std::span<const std::uint8_t> in) {
-    const int day = get_u16(in.subspan(1, 2));
-    if (in[0] == 0 && day == 0) {
-        return {};
+// Each DSCB's fields at their absolute offsets (key 0-43, data 44-139).
+void describe(FieldCodec& c, Format1Dscb& f1) {
+    c.text(0, 44, f1.dsname);
+    c.constant(44, 1, static_cast<std::uint8_t>(DscbFormat::f1));
+    c.text(45, 6, f1.volser);
+    c.field(51, f1.volume_sequence);
+    c.field(53, f1.created);
+    c.field(56, f1.expires);
+    c.field(59, f1.extent_count);
+    c.field(60, f1.dir_bytes_used);
+    c.text(62, 13, f1.system_code);
+    c.field(82, f1.dsorg);
+    c.field(84, f1.recfm);
+    c.field(85, f1.optcd);
+    c.field(86, f1.blksize);
+    c.field(88, f1.lrecl);
+    c.field(90, f1.keylen);
+    c.field(91, f1.rkp);
+    c.field(93, f1.dsind);
+    c.field(94, f1.secondary_units);
+    c.u24(95, f1.secondary_quantity);
+    c.field(98, f1.last_used);
+    c.field(101, f1.track_balance);
+    for (std::size_t i = 0; i < f1.extents.size(); ++i) {
+        c.field(105 + 10 * i, f1.extents[i]);
     }
-    return DasdDate{1900 + in[0], day};
+    c.field(135, f1.next);
 }
 
-void put_extent(std::span<std::uint8_t> out, const Extent& extent) {
-    out[0] = extent.type;
-    out[1] = extent.sequence;
-    put_u16(out.subspan(2, 2), extent.begin_cylinder);
-    put_u16(out.subspan(4, 2), extent.begin_head);
-    put_u16(out.subspan(6, 2), extent.end_cylinder);
-    put_u16(out.subspan(8, 2), extent.end_head);
-}
-Extent get_extent(std::span<const std::uint8_t> in) {
-    return Extent{in[0],
-                  in[1],
-                  get_u16(in.subspan(2, 2)),
-                  get_u16(in.subspan(4, 2)),
-                  get_u16(in.subspan(6, 2)),
-                  get_u16(in.subspan(8, 2))};
+void describe(FieldCodec& c, Format3Dscb& f3) {
+    c.constant(0, 4, 0x03);
+    for (std::size_t i = 0; i < 4; ++i) {
+        c.field(4 + 10 * i, f3.extents[i]);
+    }
+    c.constant(44, 1, static_cast<std::uint8_t>(DscbFormat::f3));
+    for (std::size_t i = 4; i < f3.extents.size(); ++i) {
+        c.field(45 + 10 * (i - 4), f3.extents[i]);
+    }
+    c.field(135, f3.next);
 }
 
-void put_free(std::span<std::uint8_t> out, const FreeExtent& extent) {
-    put_u16(out.subspan(0, 2), extent.relative_track);
-    put_u16(out.subspan(2, 2), extent.cylinders);
-    out[4] = extent.tracks;
+void describe(FieldCodec& c, Format4Dscb& f4) {
+    c.constant(0, 44, 0x04);
+    c.constant(44, 1, static_cast<std::uint8_t>(DscbFormat::f4));
+    c.field(45, f4.last_format1);
+    c.field(50, f4.format0_count);
+    c.field(52, f4.alternate_cylinder);
+    c.field(54, f4.alternate_head);
+    c.field(56, f4.alternate_tracks);
+    c.field(58, f4.vtoc_indicators);
+    c.field(59, f4.vtoc_extents);
+    c.field(62, f4.device_cylinders);
+    c.field(64, f4.device_heads);
+    c.field(66, f4.track_length);
+    c.field(68, f4.keyed_overhead);
+    c.field(69, f4.last_keyed_overhead);
+    c.field(70, f4.keyless_difference);
+    c.field(71, f4.device_flags);
+    c.field(72, f4.tolerance);
+    c.field(74, f4.dscbs_per_track);
+    c.field(75, f4.dir_blocks_per_track);
+    c.field(105, f4.vtoc_extent);
 }
-FreeExtent get_free(std::span<const std::uint8_t> in) {
-    return FreeExtent{get_u16(in.subspan(0, 2)), get_u16(in.subspan(2, 2)), in[4]};
+
+void describe(FieldCodec& c, Format5Dscb& f5) {
+    c.constant(0, 4, 0x05);
+    for (std::size_t i = 0; i < 8; ++i) {
+        c.field(4 + 5 * i, f5.extents[i]);
+    }
+    c.constant(44, 1, static_cast<std::uint8_t>(DscbFormat::f5));
+    for (std::size_t i = 8; i < f5.extents.size(); ++i) {
+        c.field(45 + 5 * (i - 8), f5.extents[i]);
+    }
+    c.field(135, f5.next);
+}
+
+// The VOL1 label's 80 bytes ('VOL1' itself is checked by decode before the fields are read).
+void describe(FieldCodec& c, Vol1Label& label) {
+    std::string id = "VOL1";
+    c.text(0, 4, id);
+    c.text(4, 6, label.volser);
+    c.field(10, label.security);
+    c.field(11, label.vtoc);
+    c.text(37, 14, label.owner);
+}
+
+// Both directions of a DSCB through its one description.
+template <typename Dscb> DscbRecord encode_dscb(Dscb dscb) {
+    Full full{};
+    FieldCodec codec{std::span<std::uint8_t>(full)};
+    describe(codec, dscb);
+    return split(full);
+}
+template <typename Dscb> Dscb decode_dscb(const DscbRecord& record) {
+    const Full full = join(record);
+    FieldCodec codec{std::span<const std::uint8_t>(full)};
+    Dscb dscb;
+    describe(codec, dscb);
+    return dscb;
 }
 
 bool is_letter(char c) {
@@ -278,91 +404,19 @@ Bytes dsname_key(std::string_view dsname) {
 }
 
 DscbRecord Format1Dscb::encode() const {
-    Full full{};
-    put_text(full, 0, 44, dsname);
-    full[44] = static_cast<std::uint8_t>(DscbFormat::f1);
-    put_text(full, 45, 6, volser);
-    put_u16(at(full, 51, 2), volume_sequence);
-    put_date(at(full, 53, 3), created);
-    put_date(at(full, 56, 3), expires);
-    full[59] = extent_count;
-    full[60] = dir_bytes_used;
-    put_text(full, 62, 13, system_code);
-    put_u16(at(full, 82, 2), dsorg);
-    full[84] = recfm;
-    full[85] = optcd;
-    put_u16(at(full, 86, 2), blksize);
-    put_u16(at(full, 88, 2), lrecl);
-    full[90] = keylen;
-    put_u16(at(full, 91, 2), rkp);
-    full[93] = dsind;
-    full[94] = secondary_units;
-    put_u24(at(full, 95, 3), secondary_quantity);
-    put_u16(at(full, 98, 2), last_used.track);
-    full[100] = last_used.record;
-    put_u16(at(full, 101, 2), track_balance);
-    for (std::size_t i = 0; i < extents.size(); ++i) {
-        put_extent(at(full, 105 + 10 * i, 10), extents[i]);
-    }
-    put_cchhr(at(full, 135, 5), next);
-    return split(full);
+    return encode_dscb(*this);
 }
 
 Format1Dscb Format1Dscb::decode(const DscbRecord& record) {
-    const Full full = join(record);
-    Format1Dscb f1;
-    f1.dsname = text_field(at(full, 0, 44));
-    f1.volser = text_field(at(full, 45, 6));
-    f1.volume_sequence = get_u16(at(full, 51, 2));
-    f1.created = get_date(at(full, 53, 3));
-    f1.expires = get_date(at(full, 56, 3));
-    f1.extent_count = full[59];
-    f1.dir_bytes_used = full[60];
-    f1.system_code = text_field(at(full, 62, 13));
-    f1.dsorg = get_u16(at(full, 82, 2));
-    f1.recfm = full[84];
-    f1.optcd = full[85];
-    f1.blksize = get_u16(at(full, 86, 2));
-    f1.lrecl = get_u16(at(full, 88, 2));
-    f1.keylen = full[90];
-    f1.rkp = get_u16(at(full, 91, 2));
-    f1.dsind = full[93];
-    f1.secondary_units = full[94];
-    f1.secondary_quantity = get_u24(at(full, 95, 3));
-    f1.last_used = Ttr{get_u16(at(full, 98, 2)), full[100]};
-    f1.track_balance = get_u16(at(full, 101, 2));
-    for (std::size_t i = 0; i < f1.extents.size(); ++i) {
-        f1.extents[i] = get_extent(at(full, 105 + 10 * i, 10));
-    }
-    f1.next = get_cchhr(at(full, 135, 5));
-    return f1;
+    return decode_dscb<Format1Dscb>(record);
 }
 
 DscbRecord Format3Dscb::encode() const {
-    Full full{};
-    std::fill_n(full.begin(), 4, std::uint8_t{0x03});
-    for (std::size_t i = 0; i < 4; ++i) {
-        put_extent(at(full, 4 + 10 * i, 10), extents[i]);
-    }
-    full[44] = static_cast<std::uint8_t>(DscbFormat::f3);
-    for (std::size_t i = 4; i < extents.size(); ++i) {
-        put_extent(at(full, 45 + 10 * (i - 4), 10), extents[i]);
-    }
-    put_cchhr(at(full, 135, 5), next);
-    return split(full);
+    return encode_dscb(*this);
 }
 
 Format3Dscb Format3Dscb::decode(const DscbRecord& record) {
-    const Full full = join(record);
-    Format3Dscb f3;
-    for (std::size_t i = 0; i < 4; ++i) {
-        f3.extents[i] = get_extent(at(full, 4 + 10 * i, 10));
-    }
-    for (std::size_t i = 4; i < f3.extents.size(); ++i) {
-        f3.extents[i] = get_extent(at(full, 45 + 10 * (i - 4), 10));
-    }
-    f3.next = get_cchhr(at(full, 135, 5));
-    return f3;
+    return decode_dscb<Format3Dscb>(record);
 }
 
 Format4Dscb Format4Dscb::for_2314(const Extent& vtoc, std::uint16_t alternate_tracks) {
@@ -385,91 +439,26 @@ Format4Dscb Format4Dscb::for_2314(const Extent& vtoc, std::uint16_t alternate_tr
 }
 
 DscbRecord Format4Dscb::encode() const {
-    Full full{};
-    std::fill_n(full.begin(), 44, std::uint8_t{0x04});
-    full[44] = static_cast<std::uint8_t>(DscbFormat::f4);
-    put_cchhr(at(full, 45, 5), last_format1);
-    put_u16(at(full, 50, 2), format0_count);
-    put_u16(at(full, 52, 2), alternate_cylinder);
-    put_u16(at(full, 54, 2), alternate_head);
-    put_u16(at(full, 56, 2), alternate_tracks);
-    full[58] = vtoc_indicators;
-    full[59] = vtoc_extents;
-    put_u16(at(full, 62, 2), device_cylinders);
-    put_u16(at(full, 64, 2), device_heads);
-    put_u16(at(full, 66, 2), track_length);
-    full[68] = keyed_overhead;
-    full[69] = last_keyed_overhead;
-    full[70] = keyless_difference;
-    full[71] = device_flags;
-    put_u16(at(full, 72, 2), tolerance);
-    full[74] = dscbs_per_track;
-    full[75] = dir_blocks_per_track;
-    put_extent(at(full, 105, 10), vtoc_extent);
-    return split(full);
+    return encode_dscb(*this);
 }
 
 Format4Dscb Format4Dscb::decode(const DscbRecord& record) {
-    const Full full = join(record);
-    Format4Dscb f4;
-    f4.last_format1 = get_cchhr(at(full, 45, 5));
-    f4.format0_count = get_u16(at(full, 50, 2));
-    f4.alternate_cylinder = get_u16(at(full, 52, 2));
-    f4.alternate_head = get_u16(at(full, 54, 2));
-    f4.alternate_tracks = get_u16(at(full, 56, 2));
-    f4.vtoc_indicators = full[58];
-    f4.vtoc_extents = full[59];
-    f4.device_cylinders = get_u16(at(full, 62, 2));
-    f4.device_heads = get_u16(at(full, 64, 2));
-    f4.track_length = get_u16(at(full, 66, 2));
-    f4.keyed_overhead = full[68];
-    f4.last_keyed_overhead = full[69];
-    f4.keyless_difference = full[70];
-    f4.device_flags = full[71];
-    f4.tolerance = get_u16(at(full, 72, 2));
-    f4.dscbs_per_track = full[74];
-    f4.dir_blocks_per_track = full[75];
-    f4.vtoc_extent = get_extent(at(full, 105, 10));
-    return f4;
+    return decode_dscb<Format4Dscb>(record);
 }
 
 DscbRecord Format5Dscb::encode() const {
-    Full full{};
-    std::fill_n(full.begin(), 4, std::uint8_t{0x05});
-    for (std::size_t i = 0; i < 8; ++i) {
-        put_free(at(full, 4 + 5 * i, 5), extents[i]);
-    }
-    full[44] = static_cast<std::uint8_t>(DscbFormat::f5);
-    for (std::size_t i = 8; i < extents.size(); ++i) {
-        put_free(at(full, 45 + 5 * (i - 8), 5), extents[i]);
-    }
-    put_cchhr(at(full, 135, 5), next);
-    return split(full);
+    return encode_dscb(*this);
 }
 
 Format5Dscb Format5Dscb::decode(const DscbRecord& record) {
-    const Full full = join(record);
-    Format5Dscb f5;
-    for (std::size_t i = 0; i < 8; ++i) {
-        f5.extents[i] = get_free(at(full, 4 + 5 * i, 5));
-    }
-    for (std::size_t i = 8; i < f5.extents.size(); ++i) {
-        f5.extents[i] = get_free(at(full, 45 + 5 * (i - 8), 5));
-    }
-    f5.next = get_cchhr(at(full, 135, 5));
-    return f5;
+    return decode_dscb<Format5Dscb>(record);
 }
 
 Bytes Vol1Label::encode() const {
     Bytes label(vol1_bytes, 0x40);
-    const Bytes id = ebcdic_field("VOL1", 4);
-    std::copy(id.begin(), id.end(), label.begin());
-    const Bytes serial = ebcdic_field(volser, 6);
-    std::copy(serial.begin(), serial.end(), label.begin() + 4);
-    label[10] = security;
-    put_cchhr(std::span<std::uint8_t>(label).subspan(11, 5), vtoc);
-    const Bytes who = ebcdic_field(owner, 14);
-    std::copy(who.begin(), who.end(), label.begin() + 37);
+    Vol1Label fields = *this;
+    FieldCodec codec{std::span<std::uint8_t>(label)};
+    describe(codec, fields);
     return label;
 }
 
@@ -481,10 +470,8 @@ Vol1Label Vol1Label::decode(std::span<const std::uint8_t> data) {
         throw emu::InputError("volume label does not begin with 'VOL1'");
     }
     Vol1Label label;
-    label.volser = text_field(data.subspan(4, 6));
-    label.security = data[10];
-    label.vtoc = get_cchhr(data.subspan(11, 5));
-    label.owner = text_field(data.subspan(37, 14));
+    FieldCodec codec{data.first(vol1_bytes)};
+    describe(codec, label);
     return label;
 }
 
