@@ -35,6 +35,208 @@ struct Planned {
     std::vector<UpicPoint> points;
 };
 
+// What every phase of compute_pose reads: the SPIC, its nodes in pre-order, its last row.
+struct PoseContext {
+    ArrayArea& area;
+    const SpicArray& spic;
+    const std::vector<SpicNode>& nodes;
+    const std::string& spic_text;
+    std::size_t last;
+};
+
+// Every node's UPIC in core (by row); B names that can name the frame's arrays.
+std::vector<std::optional<UpicArray>> node_upics(const PoseContext& pose,
+                                                 std::string_view frame_set, std::uint16_t frame) {
+    std::vector<std::optional<UpicArray>> upic(pose.last + 1);
+    for (const SpicNode& n : pose.nodes) {
+        if (!upic_node(n.kind)) {
+            continue;
+        }
+        for (const SpicNode& m : pose.nodes) {
+            if (m.row != n.row && upic_node(m.kind) && m.name == n.name && upic[m.row]) {
+                throw ArrayError(pose.spic_text + ": rows " + std::to_string(m.row) + " and " +
+                                 std::to_string(n.row) + " are both " + n.name +
+                                 "; the arrays of a frame are named by B, so B names must differ");
+            }
+        }
+        upic[n.row] = spic_ops::node_upic(pose.area, pose.spic, n.row);
+        const ArrayName out{.a = std::string(frame_set), .b = n.name, .frame = frame};
+        if (spic_ops::find_upic(pose.area, out)) {
+            throw ArrayError("UPIC " + out.a + "." + out.b + "(" + std::to_string(frame) +
+                             ") is already in core; frame " + std::to_string(frame) + " of " +
+                             out.a + " would replace it");
+        }
+    }
+    return upic;
+}
+
+// Each node's own angle and whether its hinges are free, by row.
+struct RowValues {
+    std::vector<double> own;
+    std::vector<bool> free_hinges;
+};
+
+// The table's rows (R-A1, R-A6): each segment row names nodes, or is ignored.
+RowValues table_row_values(const PoseContext& pose, const AngleTable& table,
+                           const PoseValues& values, std::vector<IgnoredRow>& ignored) {
+    RowValues out{std::vector<double>(pose.last + 1, 0.0), std::vector<bool>(pose.last + 1, false)};
+    const int nu = table.rows_used();
+    for (int r = 1; r <= nu; ++r) {
+        if (table.row_kind(r) != AngleRowKind::segment) {
+            continue;
+        }
+        pose.area.supervisor().charge(geometry::name_compare_profile(pose.nodes.size()));
+        const std::string name = table.name(r);
+        bool named = false;
+        bool label = false;
+        for (const SpicNode& n : pose.nodes) {
+            if (n.name != name) {
+                continue;
+            }
+            if (!upic_node(n.kind)) {
+                label = true;
+                continue;
+            }
+            named = true;
+            out.own[n.row] = values.segment[static_cast<std::size_t>(r - 1)];
+            out.free_hinges[n.row] = table.free_hinges(r);
+        }
+        if (!named) {
+            ignored.push_back({r, name,
+                               label ? "names a label of " + pose.spic_text + ", which has no pivot"
+                                     : pose.spic_text + " has no node " + name});
+        }
+    }
+    return out;
+}
+
+// The limbs (R-A1, R-A4): pre-order, so a father is placed before its sons.
+std::vector<Affine> place_limbs(const PoseContext& pose,
+                                const std::vector<std::optional<UpicArray>>& upic,
+                                const RowValues& values) {
+    emu::Supervisor& sup = pose.area.supervisor();
+    std::vector<double> phi(pose.last + 1, 0.0);
+    std::vector<Affine> limb(pose.last + 1);
+    for (const SpicNode& n : pose.nodes) {
+        sup.charge(geometry::node_profile());
+        if (!upic_node(n.kind)) {
+            continue;
+        }
+        const UpicPoint pivot = upic[n.row]->point(UpicArray::pivot_row);
+        double qx = pivot.x;
+        double qy = pivot.y;
+        double inherited = 0.0;
+        if (n.row != SpicArray::principal_row) {
+            const int owner = spic_ops::hinge_owner(pose.spic, n.row);
+            const UpicArray& father = *upic[static_cast<std::size_t>(owner)];
+            if (n.hinge < 2 || n.hinge > father.hinges_used() + 1) {
+                throw ArrayError(pose.spic_text + ", row " + std::to_string(n.row) + " (" + n.name +
+                                 "), HFN: " + std::to_string(n.hinge) + " is not a hinge of UPIC " +
+                                 pose.area.name(father.handle()) + " (rows 2-" +
+                                 std::to_string(father.hinges_used() + 1) + ")");
+            }
+            const UpicPoint hinge = father.point(n.hinge);
+            std::tie(qx, qy) = limb[static_cast<std::size_t>(owner)].apply(hinge.x, hinge.y);
+            inherited = values.free_hinges[static_cast<std::size_t>(owner)]
+                            ? 0.0
+                            : phi[static_cast<std::size_t>(owner)];
+        }
+        phi[n.row] = inherited + values.own[n.row];
+        const geometry::SinCos sc = geometry::fortran_sin_cos(sup, phi[n.row]);
+        limb[n.row] = Affine{.a = sc.cos,
+                             .b = -sc.sin,
+                             .c = sc.sin,
+                             .d = sc.cos,
+                             .u = pivot.x,
+                             .v = pivot.y,
+                             .e = qx,
+                             .f = qy};
+    }
+    return limb;
+}
+
+// The reserved rows (R-A2, R-A3), about the principal node's stored pivot.
+Affine whole_picture(emu::Supervisor& sup, const std::vector<std::optional<UpicArray>>& upic,
+                     const PoseValues& values) {
+    const UpicPoint p = upic[SpicArray::principal_row]->point(UpicArray::pivot_row);
+    const geometry::SinCos w = geometry::fortran_sin_cos(sup, values.dtheta);
+    const double s = values.scale;
+    return Affine{.a = s * w.cos,
+                  .b = -s * w.sin,
+                  .c = s * w.sin,
+                  .d = s * w.cos,
+                  .u = p.x,
+                  .v = p.y,
+                  .e = p.x + values.dx,
+                  .f = p.y + values.dy};
+}
+
+// Every new coordinate, checked before anything is allocated.
+std::vector<Planned> plan_parts(const PoseContext& pose,
+                                const std::vector<std::optional<UpicArray>>& upic,
+                                const std::vector<Affine>& limb, const Affine& whole,
+                                const std::string& column) {
+    std::vector<Planned> plan;
+    for (const SpicNode& n : pose.nodes) {
+        if (!upic_node(n.kind)) {
+            continue;
+        }
+        Planned part{.row = n.row, .b = n.name, .source = *upic[n.row], .rows = {}, .points = {}};
+        const Affine map = compose(whole, limb[n.row]);
+        part.rows = upic_ops::rows_in_use(part.source);
+        for (const int r : part.rows) {
+            UpicPoint q = part.source.point(r);
+            const auto [x, y] = map.apply(q.x, q.y);
+            for (const double v : {x, y}) {
+                const emu::HfpCondition c =
+                    emu::to_hfp_short(v, emu::HfpRounding::truncate).condition;
+                if (c == emu::HfpCondition::exponent_overflow ||
+                    c == emu::HfpCondition::not_finite) {
+                    throw ArrayError(pose.spic_text + ", row " + std::to_string(n.row) + " (" +
+                                     n.name + "), " + column + ": UPIC row " + std::to_string(r) +
+                                     " would leave short floating point");
+                }
+            }
+            q.x = x;
+            q.y = y;
+            part.points.push_back(q);
+        }
+        plan.push_back(std::move(part));
+    }
+    return plan;
+}
+
+// All the arrays, or none; then their points written.
+void make_arrays(const PoseContext& pose, const std::vector<Planned>& plan,
+                 std::string_view frame_set, std::uint16_t frame, FrameResult& result) {
+    result.picture.name = c6_text(c6_name(frame_set));
+    result.picture.frame = frame;
+    std::vector<UpicArray> made;
+    try {
+        for (const Planned& part : plan) {
+            made.push_back(
+                UpicArray::copy(pose.area, part.source,
+                                {.a = std::string(frame_set), .b = part.b, .frame = frame}));
+            result.picture.parts.push_back({part.row, part.b, made.back().handle()});
+        }
+    } catch (...) {
+        for (const UpicArray& u : made) {
+            pose.area.free(u.handle());
+        }
+        throw;
+    }
+    for (std::size_t k = 0; k < plan.size(); ++k) {
+        UpicArray& out = made[k];
+        pose.area.supervisor().charge(
+            geometry::upic_loop_profile(geometry::PointLoop::transform_in_place, out.rows_used(),
+                                        out.hinges_allowed(), out.hinges_used()));
+        for (std::size_t i = 0; i < plan[k].rows.size(); ++i) {
+            out.set_point(plan[k].rows[i], plan[k].points[i], emu::HfpRounding::truncate);
+        }
+        result.points += static_cast<int>(plan[k].rows.size());
+    }
+}
+
 } // namespace
 
 PoseValues column_values(ArrayArea& area, const AngleTable& table, int key) {
@@ -128,170 +330,14 @@ FrameResult compute_pose(ArrayArea& area, const SpicArray& spic, const AngleTabl
                          "the table's rows");
     }
     const std::vector<SpicNode> nodes = spic.nodes();
-    const auto last = static_cast<std::size_t>(spic.last_row());
-
-    // Every node's UPIC in core; B names that can name the frame's arrays.
-    std::vector<std::optional<UpicArray>> upic(last + 1);
-    for (const SpicNode& n : nodes) {
-        if (!upic_node(n.kind)) {
-            continue;
-        }
-        for (const SpicNode& m : nodes) {
-            if (m.row != n.row && upic_node(m.kind) && m.name == n.name && upic[m.row]) {
-                throw ArrayError(spic_text + ": rows " + std::to_string(m.row) + " and " +
-                                 std::to_string(n.row) + " are both " + n.name +
-                                 "; the arrays of a frame are named by B, so B names must differ");
-            }
-        }
-        upic[n.row] = spic_ops::node_upic(area, spic, n.row);
-        const ArrayName out{.a = std::string(frame_set), .b = n.name, .frame = frame};
-        if (spic_ops::find_upic(area, out)) {
-            throw ArrayError("UPIC " + out.a + "." + out.b + "(" + std::to_string(frame) +
-                             ") is already in core; frame " + std::to_string(frame) + " of " +
-                             out.a + " would replace it");
-        }
-    }
-
-    // The table's rows (R-A1, R-A6): each segment row names nodes, or is ignored.
+    const PoseContext pose{area, spic, nodes, spic_text, static_cast<std::size_t>(spic.last_row())};
+    const std::vector<std::optional<UpicArray>> upic = node_upics(pose, frame_set, frame);
     FrameResult result;
-    std::vector<double> own(last + 1, 0.0);
-    std::vector<bool> free_hinges(last + 1, false);
-    const int nu = table.rows_used();
-    for (int r = 1; r <= nu; ++r) {
-        if (table.row_kind(r) != AngleRowKind::segment) {
-            continue;
-        }
-        sup.charge(geometry::name_compare_profile(nodes.size()));
-        const std::string name = table.name(r);
-        bool named = false;
-        bool label = false;
-        for (const SpicNode& n : nodes) {
-            if (n.name != name) {
-                continue;
-            }
-            if (!upic_node(n.kind)) {
-                label = true;
-                continue;
-            }
-            named = true;
-            own[n.row] = values.segment[static_cast<std::size_t>(r - 1)];
-            free_hinges[n.row] = table.free_hinges(r);
-        }
-        if (!named) {
-            result.ignored.push_back({r, name,
-                                      label
-                                          ? "names a label of " + spic_text + ", which has no pivot"
-                                          : spic_text + " has no node " + name});
-        }
-    }
-
-    // The limbs (R-A1, R-A4): pre-order, so a father is placed before its sons.
-    std::vector<double> phi(last + 1, 0.0);
-    std::vector<Affine> limb(last + 1);
-    for (const SpicNode& n : nodes) {
-        sup.charge(geometry::node_profile());
-        if (!upic_node(n.kind)) {
-            continue;
-        }
-        const UpicPoint pivot = upic[n.row]->point(UpicArray::pivot_row);
-        double qx = pivot.x;
-        double qy = pivot.y;
-        double inherited = 0.0;
-        if (n.row != SpicArray::principal_row) {
-            const int owner = spic_ops::hinge_owner(spic, n.row);
-            const UpicArray& father = *upic[static_cast<std::size_t>(owner)];
-            if (n.hinge < 2 || n.hinge > father.hinges_used() + 1) {
-                throw ArrayError(spic_text + ", row " + std::to_string(n.row) + " (" + n.name +
-                                 "), HFN: " + std::to_string(n.hinge) + " is not a hinge of UPIC " +
-                                 area.name(father.handle()) + " (rows 2-" +
-                                 std::to_string(father.hinges_used() + 1) + ")");
-            }
-            const UpicPoint hinge = father.point(n.hinge);
-            std::tie(qx, qy) = limb[static_cast<std::size_t>(owner)].apply(hinge.x, hinge.y);
-            inherited = free_hinges[static_cast<std::size_t>(owner)]
-                            ? 0.0
-                            : phi[static_cast<std::size_t>(owner)];
-        }
-        phi[n.row] = inherited + own[n.row];
-        const geometry::SinCos sc = geometry::fortran_sin_cos(sup, phi[n.row]);
-        limb[n.row] = Affine{.a = sc.cos,
-                             .b = -sc.sin,
-                             .c = sc.sin,
-                             .d = sc.cos,
-                             .u = pivot.x,
-                             .v = pivot.y,
-                             .e = qx,
-                             .f = qy};
-    }
-
-    // The reserved rows (R-A2, R-A3), about the principal node's stored pivot.
-    const UpicPoint p = upic[SpicArray::principal_row]->point(UpicArray::pivot_row);
-    const geometry::SinCos w = geometry::fortran_sin_cos(sup, values.dtheta);
-    const double s = values.scale;
-    const Affine whole{.a = s * w.cos,
-                       .b = -s * w.sin,
-                       .c = s * w.sin,
-                       .d = s * w.cos,
-                       .u = p.x,
-                       .v = p.y,
-                       .e = p.x + values.dx,
-                       .f = p.y + values.dy};
-
-    // Every new coordinate, checked before anything is allocated.
-    std::vector<Planned> plan;
-    for (const SpicNode& n : nodes) {
-        if (!upic_node(n.kind)) {
-            continue;
-        }
-        Planned part{.row = n.row, .b = n.name, .source = *upic[n.row], .rows = {}, .points = {}};
-        const Affine map = compose(whole, limb[n.row]);
-        part.rows = upic_ops::rows_in_use(part.source);
-        for (const int r : part.rows) {
-            UpicPoint q = part.source.point(r);
-            const auto [x, y] = map.apply(q.x, q.y);
-            for (const double v : {x, y}) {
-                const emu::HfpCondition c =
-                    emu::to_hfp_short(v, emu::HfpRounding::truncate).condition;
-                if (c == emu::HfpCondition::exponent_overflow ||
-                    c == emu::HfpCondition::not_finite) {
-                    throw ArrayError(spic_text + ", row " + std::to_string(n.row) + " (" + n.name +
-                                     "), " + column + ": UPIC row " + std::to_string(r) +
-                                     " would leave short floating point");
-                }
-            }
-            q.x = x;
-            q.y = y;
-            part.points.push_back(q);
-        }
-        plan.push_back(std::move(part));
-    }
-
-    // All the arrays, or none.
-    result.picture.name = c6_text(c6_name(frame_set));
-    result.picture.frame = frame;
-    std::vector<UpicArray> made;
-    try {
-        for (const Planned& part : plan) {
-            made.push_back(UpicArray::copy(
-                area, part.source, {.a = std::string(frame_set), .b = part.b, .frame = frame}));
-            result.picture.parts.push_back({part.row, part.b, made.back().handle()});
-        }
-    } catch (...) {
-        for (const UpicArray& u : made) {
-            area.free(u.handle());
-        }
-        throw;
-    }
-    for (std::size_t k = 0; k < plan.size(); ++k) {
-        UpicArray& out = made[k];
-        sup.charge(geometry::upic_loop_profile(geometry::PointLoop::transform_in_place,
-                                               out.rows_used(), out.hinges_allowed(),
-                                               out.hinges_used()));
-        for (std::size_t i = 0; i < plan[k].rows.size(); ++i) {
-            out.set_point(plan[k].rows[i], plan[k].points[i], emu::HfpRounding::truncate);
-        }
-        result.points += static_cast<int>(plan[k].rows.size());
-    }
+    const RowValues own = table_row_values(pose, table, values, result.ignored);
+    const std::vector<Affine> limb = place_limbs(pose, upic, own);
+    const std::vector<Planned> plan =
+        plan_parts(pose, upic, limb, whole_picture(sup, upic, values), column);
+    make_arrays(pose, plan, frame_set, frame, result);
     result.cpu_ns = sup.cpu().total_ns() - before;
     return result;
 }
