@@ -114,6 +114,189 @@ emu::Ticks enter(emu::Installation& m, const char* segment) {
     return m.overlays().enter(*m.overlays().find(segment));
 }
 
+// What the passes after MAP share.
+struct MotionRun {
+    emu::Installation& m;
+    emu::DatasetServices& services;
+    Libraries& libraries;
+    ArrayArea& area;
+    const MotionJobOptions& options;
+    ShownPictureSink* sink;
+    MotionJobReport& report;
+};
+
+// The sequences shown and filmed: the source and its mapped copy.
+std::vector<std::string> shown_sequences(const MotionJobOptions& options) {
+    return {options.source_sequence, options.mapped_sequence};
+}
+
+// A picture shown on the 2250, its face passed to the sink.
+PictureReport show(const MotionRun& run, PictureDisplay& display, const Picture& picture,
+                   const std::string& label) {
+    PictureReport r = display.show(picture);
+    if (run.sink != nullptr) {
+        run.sink->shown(ShownPicture{.label = label, .face = &run.m.display().last_regeneration()});
+    }
+    return r;
+}
+
+// The pictures asked for, as they are stored.
+void show_pictures(const MotionRun& run, PictureDisplay& display) {
+    for (const std::string& name : run.options.pictures) {
+        StoredPicture stored = read_picture(run.area, run.libraries, name);
+        run.report.pictures.push_back(show(
+            run, display,
+            Picture{
+                .name = name,
+                .upics = stored.upics,
+                .options = {.skeleton = true, .flesh = true, .hinge_markers = true, .title = name}},
+            name));
+        free_stored(run.area, stored);
+    }
+}
+
+// Every n-th frame of both sequences shown, each kept as its buffer load (R-V2).
+void show_sequences(const MotionRun& run, PictureDisplay& display, BufferLoads& loads) {
+    const MotionJobOptions& options = run.options;
+    for (const std::string& name : shown_sequences(options)) {
+        SequenceFrames frames(run.area, run.libraries, name);
+        for (int k = 1; k <= frames.frame_count(); k += std::max(options.every_nth, 1)) {
+            SequenceFrame f = frames.frame(k, "PLAY");
+            const FreedWith freed{run.area, f.picture};
+            const std::string label = name + " FRAME " + std::to_string(k);
+            FrameFigures figures{
+                .sequence = name,
+                .frame = k,
+                .how = f.how,
+                .points = f.points,
+                .generation_ns = f.cpu_ns,
+                .display =
+                    show(run, display,
+                         Picture{.name = label,
+                                 .upics = handles_of(f.picture),
+                                 .options = {.skeleton = options.skeletons || options.stick_figures,
+                                             .flesh = !options.stick_figures,
+                                             .hinge_markers = false,
+                                             .title = label}},
+                         label)};
+            // R-V2: the completed frame kept as its buffer load, never computed again to show.
+            loads.record(run.area.storage(), run.area.address(display.buffer()),
+                         figures.display.buffer_bytes, label);
+            run.report.frames.push_back(std::move(figures));
+        }
+    }
+}
+
+// FMT12: sixteen frames of the first sequence side by side (R-V5), all in core at once.
+void show_grid(const MotionRun& run, PictureDisplay& display) {
+    const MotionJobOptions& options = run.options;
+    SequenceFrames frames(run.area, run.libraries, options.source_sequence);
+    std::vector<CompletedPicture> kept;
+    struct FreedAll {
+        ArrayArea& area;
+        std::vector<CompletedPicture>& pictures;
+        ~FreedAll() {
+            for (const CompletedPicture& p : pictures) {
+                free_picture(area, p);
+            }
+        }
+    } freed{run.area, kept};
+    std::vector<Picture> cells;
+    for (int k = 1; k <= std::min(frames.frame_count(), 16); ++k) {
+        kept.push_back(frames.frame(k, "GRID").picture);
+        cells.push_back(Picture{.name = "F" + std::to_string(k),
+                                .upics = handles_of(kept.back()),
+                                .options = {.skeleton = options.stick_figures,
+                                            .flesh = !options.stick_figures,
+                                            .hinge_markers = false,
+                                            .title = {}}});
+    }
+    run.report.busiest = run.area.snapshot("WITH 16 FMT12 FRAMES IN CORE");
+    run.report.grid = display.show_frames(options.source_sequence + " FMT12", cells);
+    if (run.sink != nullptr) {
+        run.sink->shown(ShownPicture{.label = options.source_sequence + " FMT12",
+                                     .face = &run.m.display().last_regeneration()});
+    }
+}
+
+// 4. PLAY on the 2250.
+void play_pass(const MotionRun& run) {
+    emu::Supervisor& s = run.m.supervisor();
+    const emu::Ticks t = s.now();
+    run.report.segment_load_ns += enter(run.m, "PLAY");
+    {
+        // The display's buffer in core lives as long as the pass.
+        emu::graphics::DisplayLibrary graphics(s, run.m.config().addresses.display,
+                                               run.m.display());
+        PictureDisplay display(run.area, graphics);
+        BufferLoads loads(run.services, 0);
+        show_pictures(run, display);
+        show_sequences(run, display, loads);
+        // R-V3: the buffer loads played from the pack at 24 a second.
+        run.report.playback = loads.play(graphics, s, run.area.address(display.buffer()));
+        show_grid(run, display);
+    }
+    run.report.play_ns = s.now() - t;
+}
+
+// 5. FILM on the 835: the frames are computed again (they are not kept, R-Q1).
+void film_pass(const MotionRun& run) {
+    emu::Supervisor& s = run.m.supervisor();
+    const MotionJobOptions& options = run.options;
+    const emu::Ticks t = s.now();
+    run.report.segment_load_ns += enter(run.m, "FILM");
+    emu::plotting::CalCompPlotter plotter(s);
+    FilmOutput film(run.area, plotter, run.m.config().addresses.plotter);
+    for (const std::string& name : shown_sequences(options)) {
+        SequenceFrames frames(run.area, run.libraries, name);
+        for (int k = 1; k <= frames.frame_count(); k += std::max(options.every_nth, 1)) {
+            SequenceFrame f = frames.frame(k, "FILM");
+            const FreedWith freed{run.area, f.picture};
+            run.report.film.push_back(
+                film.plot(Picture{.name = name + " FRAME " + std::to_string(k),
+                                  .upics = handles_of(f.picture),
+                                  .options = {.skeleton = options.stick_figures,
+                                              .flesh = !options.stick_figures,
+                                              .hinge_markers = false,
+                                              .title = {}}}));
+        }
+    }
+    film.finish();
+    run.report.film_ns = s.now() - t;
+}
+
+// 6. REPORT on the 1403.
+void report_pass(const MotionRun& run) {
+    emu::Installation& m = run.m;
+    MotionJobReport& report = run.report;
+    const MotionJobOptions& options = run.options;
+    report.segment_load_ns += enter(m, "REPORT");
+    report.at_end = run.area.snapshot("AT THE END OF THE JOB");
+    std::vector<std::string> lines{"M44 MOTION JOB   " + options.source_sequence +
+                                   ", MAPPED ONTO " + options.target_spic + " AS " +
+                                   options.mapped_sequence};
+    for (std::string& line :
+         lines_of(report.mapping->text() + "\n" + report.frame_table() + "\nCORE " +
+                  report.busiest.when + ":\n" + report.busiest.text)) {
+        lines.push_back(std::move(line));
+    }
+    const std::uint32_t base = m.overlays().overlay_origin();
+    report.printing_ns = print_listing(
+        m,
+        PrinterArea{.line_buffer = base + report_line_buffer, .ccw_area = base + report_ccw_area},
+        lines, "motion job");
+    for (const emu::SegmentId id : m.overlays().segments()) {
+        const emu::SegmentStats& st = m.overlays().stats(id);
+        report.segments.push_back(m.overlays().image(id).name + ": " +
+                                  std::to_string(m.overlays().image(id).bytes.size()) + " BYTES, " +
+                                  std::to_string(st.loads) + " LOADS, " + emu::ms_text(st.load_ns) +
+                                  " MS");
+    }
+    m.supervisor().write_console("M44 MOTION JOB ENDED: " + std::to_string(report.frames.size()) +
+                                 " FRAMES SHOWN, " + std::to_string(report.film.size()) +
+                                 " ON FILM");
+}
+
 } // namespace
 
 std::string MotionJobReport::frame_table() const {
@@ -219,143 +402,12 @@ MotionJobReport run_motion_job(emu::Installation& m, emu::DatasetServices& servi
     report.mapping = map_motion(area, libraries, options.source_sequence, options.target_spic,
                                 options.mapped_sequence);
 
-    // 4. PLAY on the 2250.
-    emu::Ticks t = s.now();
-    report.segment_load_ns += enter(m, "PLAY");
-    const std::vector<std::string> sequences{options.source_sequence, options.mapped_sequence};
-    {
-        // The display's buffer in core lives as long as the pass.
-        emu::graphics::DisplayLibrary graphics(s, m.config().addresses.display, m.display());
-        PictureDisplay display(area, graphics);
-        BufferLoads loads(services, 0);
-        auto show = [&](const Picture& picture, const std::string& label) {
-            PictureReport r = display.show(picture);
-            if (sink != nullptr) {
-                sink->shown(ShownPicture{.label = label, .face = &m.display().last_regeneration()});
-            }
-            return r;
-        };
-        for (const std::string& name : options.pictures) {
-            StoredPicture stored = read_picture(area, libraries, name);
-            report.pictures.push_back(show(Picture{.name = name,
-                                                   .upics = stored.upics,
-                                                   .options = {.skeleton = true,
-                                                               .flesh = true,
-                                                               .hinge_markers = true,
-                                                               .title = name}},
-                                           name));
-            free_stored(area, stored);
-        }
-        for (const std::string& name : sequences) {
-            SequenceFrames frames(area, libraries, name);
-            for (int k = 1; k <= frames.frame_count(); k += std::max(options.every_nth, 1)) {
-                SequenceFrame f = frames.frame(k, "PLAY");
-                const FreedWith freed{area, f.picture};
-                const std::string label = name + " FRAME " + std::to_string(k);
-                FrameFigures figures{
-                    .sequence = name,
-                    .frame = k,
-                    .how = f.how,
-                    .points = f.points,
-                    .generation_ns = f.cpu_ns,
-                    .display = show(
-                        Picture{.name = label,
-                                .upics = handles_of(f.picture),
-                                .options = {.skeleton = options.skeletons || options.stick_figures,
-                                            .flesh = !options.stick_figures,
-                                            .hinge_markers = false,
-                                            .title = label}},
-                        label)};
-                // R-V2: the completed frame kept as its buffer load, never computed again to show.
-                loads.record(area.storage(), area.address(display.buffer()),
-                             figures.display.buffer_bytes, label);
-                report.frames.push_back(std::move(figures));
-            }
-        }
-        // R-V3: the buffer loads played from the pack at 24 a second.
-        report.playback = loads.play(graphics, s, area.address(display.buffer()));
-        {
-            // FMT12: sixteen frames of the first sequence side by side (R-V5), all in core at once.
-            SequenceFrames frames(area, libraries, options.source_sequence);
-            std::vector<CompletedPicture> kept;
-            struct FreedAll {
-                ArrayArea& area;
-                std::vector<CompletedPicture>& pictures;
-                ~FreedAll() {
-                    for (const CompletedPicture& p : pictures) {
-                        free_picture(area, p);
-                    }
-                }
-            } freed{area, kept};
-            std::vector<Picture> cells;
-            for (int k = 1; k <= std::min(frames.frame_count(), 16); ++k) {
-                kept.push_back(frames.frame(k, "GRID").picture);
-                cells.push_back(Picture{.name = "F" + std::to_string(k),
-                                        .upics = handles_of(kept.back()),
-                                        .options = {.skeleton = options.stick_figures,
-                                                    .flesh = !options.stick_figures,
-                                                    .hinge_markers = false,
-                                                    .title = {}}});
-            }
-            report.busiest = area.snapshot("WITH 16 FMT12 FRAMES IN CORE");
-            report.grid = display.show_frames(options.source_sequence + " FMT12", cells);
-            if (sink != nullptr) {
-                sink->shown(ShownPicture{.label = options.source_sequence + " FMT12",
-                                         .face = &m.display().last_regeneration()});
-            }
-        }
-    }
-    report.play_ns = s.now() - t;
-
-    // 5. FILM on the 835: the frames are computed again (they are not kept, R-Q1).
+    const MotionRun run{m, services, libraries, area, options, sink, report};
+    play_pass(run);
     if (options.film) {
-        t = s.now();
-        report.segment_load_ns += enter(m, "FILM");
-        emu::plotting::CalCompPlotter plotter(s);
-        FilmOutput film(area, plotter, m.config().addresses.plotter);
-        for (const std::string& name : sequences) {
-            SequenceFrames frames(area, libraries, name);
-            for (int k = 1; k <= frames.frame_count(); k += std::max(options.every_nth, 1)) {
-                SequenceFrame f = frames.frame(k, "FILM");
-                const FreedWith freed{area, f.picture};
-                report.film.push_back(
-                    film.plot(Picture{.name = name + " FRAME " + std::to_string(k),
-                                      .upics = handles_of(f.picture),
-                                      .options = {.skeleton = options.stick_figures,
-                                                  .flesh = !options.stick_figures,
-                                                  .hinge_markers = false,
-                                                  .title = {}}}));
-            }
-        }
-        film.finish();
-        report.film_ns = s.now() - t;
+        film_pass(run);
     }
-
-    // 6. REPORT on the 1403.
-    report.segment_load_ns += enter(m, "REPORT");
-    report.at_end = area.snapshot("AT THE END OF THE JOB");
-    std::vector<std::string> lines{"M44 MOTION JOB   " + options.source_sequence +
-                                   ", MAPPED ONTO " + options.target_spic + " AS " +
-                                   options.mapped_sequence};
-    for (std::string& line :
-         lines_of(report.mapping->text() + "\n" + report.frame_table() + "\nCORE " +
-                  report.busiest.when + ":\n" + report.busiest.text)) {
-        lines.push_back(std::move(line));
-    }
-    const std::uint32_t base = m.overlays().overlay_origin();
-    report.printing_ns = print_listing(
-        m,
-        PrinterArea{.line_buffer = base + report_line_buffer, .ccw_area = base + report_ccw_area},
-        lines, "motion job");
-    for (const emu::SegmentId id : m.overlays().segments()) {
-        const emu::SegmentStats& st = m.overlays().stats(id);
-        report.segments.push_back(m.overlays().image(id).name + ": " +
-                                  std::to_string(m.overlays().image(id).bytes.size()) + " BYTES, " +
-                                  std::to_string(st.loads) + " LOADS, " + emu::ms_text(st.load_ns) +
-                                  " MS");
-    }
-    s.write_console("M44 MOTION JOB ENDED: " + std::to_string(report.frames.size()) +
-                    " FRAMES SHOWN, " + std::to_string(report.film.size()) + " ON FILM");
+    report_pass(run);
     report.elapsed_ns = s.now() - start;
     report.cpu_ns = s.cpu().total_ns() - cpu_start;
     return report;
