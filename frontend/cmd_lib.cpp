@@ -251,6 +251,158 @@ std::string count_text(std::uint32_t n) {
     return std::to_string(n);
 }
 
+// UPIC.LIB (FMT3).
+void list_upic(const std::vector<IndexRow>& rows, const std::string& dsname, std::ostream& out) {
+    out << "UPIC.LIB LIST (FMT3), " << dsname << "\n";
+    Columns table({"ROW", "NAME", "KIND", "#PTS", "#HINGES", "#FRAMES", "REFS", "LEN",
+                   "ADDR BLK/OFF", "FLAGS"},
+                  "RLLRRRRRRL");
+    for (const IndexRow& row : rows) {
+        const bool set = row.kind == 0x02;
+        // FMT2's count (layouts.md section 2): NU - 1 - (HA - HU), from H NU, HU, NA, HA.
+        const int points = spec_h(row, 0) - 1 - (spec_h(row, 6) - spec_h(row, 2));
+        table.add({count_text(row.row), row_name(IndexId::upic, row), set ? "FRAME SET" : "UPIC",
+                   set ? "-" : std::to_string(points), set ? "-" : count_text(spec_h(row, 2)),
+                   set ? count_text(spec_h(row, 0)) : "-", count_text(row.refs),
+                   count_text(row.len), where_text(row), flags_text(row)});
+    }
+    table.print(out);
+}
+
+// SPIC.LIB (FMT7).
+void list_spic(const std::vector<IndexRow>& rows, const std::string& dsname, std::ostream& out) {
+    out << "SPIC.LIB LIST (FMT7), " << dsname << "\n";
+    Columns table({"ROW", "NAME", "KIND", "#ROWS", "#NODES", "#FRAMES", "REFS", "LEN",
+                   "ADDR BLK/OFF", "FLAGS"},
+                  "RLLRRRRRRL");
+    for (const IndexRow& row : rows) {
+        const bool set = row.kind == 0x02;
+        table.add({count_text(row.row), row.name, set ? "FRAME SET" : "SPIC",
+                   set ? "-" : count_text(spec_h(row, 0)), set ? "-" : count_text(spec_h(row, 2)),
+                   set ? count_text(spec_h(row, 0)) : "-", count_text(row.refs),
+                   count_text(row.len), where_text(row), flags_text(row)});
+    }
+    table.print(out);
+}
+
+// SEQ.LIB (FMT11).
+void list_seq(const std::vector<IndexRow>& rows, const std::string& dsname, std::ostream& out) {
+    out << "SEQ.LIB LIST (FMT11), " << dsname << "\n";
+    Columns table({"ROW", "NAME", "TYPE", "#FRAMES", "REFS", "ROWS", "ADDR BLK/ROW", "FLAGS"},
+                  "RLLRRRRL");
+    for (const IndexRow& row : rows) {
+        // ADDR is the entry's first row in ANIM.SEQ.LIB (layouts.md section 11).
+        const std::string at = std::to_string(row.addr / anim::seq_rows_per_block) + "/" +
+                               std::to_string(row.addr % anim::seq_rows_per_block);
+        table.add({count_text(row.row), row.name,
+                   std::string(anim::sequence_mnemonic(static_cast<anim::SequenceCode>(row.kind))),
+                   count_text(spec_h(row, 0)), count_text(row.refs), count_text(row.len),
+                   row.on_tape() ? "TAPE" : at, flags_text(row)});
+    }
+    table.print(out);
+}
+
+// ANGT.LIB.
+void list_angt(const std::vector<IndexRow>& rows, const std::string& dsname, std::ostream& out) {
+    out << "ANGT.LIB LIST, " << dsname << "\n";
+    Columns table({"ROW", "NAME", "#ROWS", "#KEYS", "REFS", "LEN", "ADDR BLK/OFF", "FLAGS"},
+                  "RLRRRRRL");
+    for (const IndexRow& row : rows) {
+        table.add({count_text(row.row), row.name, count_text(spec_h(row, 0)),
+                   count_text(spec_h(row, 2)), count_text(row.refs), count_text(row.len),
+                   where_text(row), flags_text(row)});
+    }
+    table.print(out);
+}
+
+// the control curves.
+void list_cc(const std::vector<IndexRow>& rows, const std::string& dsname, std::ostream& out) {
+    out << "CONTROL CURVES (TCC.LIB, RSCC.LIB), " << dsname << "\n";
+    Columns table(
+        {"ROW", "NAME", "KIND", "#PTS", "LIBRARY", "REFS", "LEN", "ADDR BLK/OFF", "FLAGS"},
+        "RLLRLRRRL");
+    static constexpr std::array<const char*, 5> kinds{"?", "TCC", "ACC", "RCC", "SCC"};
+    for (const IndexRow& row : rows) {
+        const bool path = row.kind == 0x01 || row.kind == 0x02;
+        table.add({count_text(row.row), row.name, kinds.at(row.kind <= 4 ? row.kind : 0),
+                   count_text(spec_h(row, 0)), path ? "TCC.LIB" : "RSCC.LIB", count_text(row.refs),
+                   count_text(row.len), where_text(row), flags_text(row)});
+    }
+    table.print(out);
+}
+
+// SCN.LIB (FMT15).
+void list_scn(const std::vector<IndexRow>& rows, const std::string& dsname, std::ostream& out) {
+    out << "SCN.LIB DATA (FMT15), " << dsname << "\n";
+    Columns table(
+        {"ROW", "NAME", "#ACTS", "#CAMS", "ACT BLK/OFF", "CIT BLK/OFF", "REFS", "FLAGS", "CODES"},
+        "RLRRRRRLL");
+    for (const IndexRow& row : rows) {
+        // ADDR: the activity table in ACT.LIB; the LEN field: the camera table in CIT.LIB.
+        table.add({count_text(row.row), row.name, count_text(spec_h(row, 0)),
+                   count_text(spec_h(row, 2)), addr_text(row.addr), addr_text(row.len),
+                   count_text(row.refs), flags_text(row),
+                   codes_text(anim::get_f(std::span(row.specific).subspan(4, 4)))});
+    }
+    table.print(out);
+}
+
+// FLM.LIB (FMT20); false when a film's table could not be read for its scene names.
+bool list_flm(const std::vector<IndexRow>& rows, const std::string& dsname,
+              anim::Libraries& libraries, std::unique_ptr<lib::ScratchCore>& scratch,
+              std::ostream& out) {
+    bool readable = true;
+    out << "FLM.LIB NAMES (FMT20), " << dsname << "\n";
+    Columns table(
+        {"ROW", "NAME", "#SCENES", "#FRAMES", "REFS", "LEN", "ADDR BLK/OFF", "FLAGS", "CODES"},
+        "RLRRRRRLL");
+    for (const IndexRow& row : rows) {
+        // FMT20 shows the SCENES CONTAINED in each film: its table is read from SCNT.LIB.
+        std::string note;
+        if (!row.on_tape()) {
+            try {
+                if (!scratch) {
+                    scratch = std::make_unique<lib::ScratchCore>();
+                }
+                const auto scenes =
+                    scratch->film_scenes(row.name, libraries.fetch(IndexId::flm, row.name));
+                note = "SCENES CONTAINED:";
+                for (const std::string& scene : scenes) {
+                    note += " " + scene;
+                }
+            } catch (const std::exception& error) {
+                note = std::string("SCENES CONTAINED: CANNOT BE READ: ") + error.what();
+                readable = false;
+            }
+        }
+        table.add({count_text(row.row), row.name, count_text(spec_h(row, 0)),
+                   count_text(spec_h(row, 2)), count_text(row.refs), count_text(row.len),
+                   where_text(row), flags_text(row),
+                   codes_text(anim::get_f(std::span(row.specific).subspan(4, 4)))},
+                  note);
+    }
+    table.print(out);
+    return readable;
+}
+
+// the frame sets.
+void list_seqfs(const std::vector<IndexRow>& rows, const std::string& dsname, std::ostream& out) {
+    out << "FRAME SETS, " << dsname << "\n";
+    Columns table({"ROW", "NAME", "BASE SPIC", "KIND", "#FRAMES", "REFS", "LEN", "ITEM", "FLAGS"},
+                  "RLLLRRRLL");
+    for (const IndexRow& row : rows) {
+        // ADDR is the row of the item in UPIC.INDEX (kind 1) or SPIC.INDEX (kind 2).
+        const bool structured = row.kind == 0x02;
+        table.add(
+            {count_text(row.row), row.name, row.name2.empty() ? "-" : row.name2,
+             structured ? "S" : "U", count_text(spec_h(row, 0)), count_text(row.refs),
+             count_text(row.len),
+             std::string(structured ? "SPIC" : "UPIC") + ".INDEX ROW " + std::to_string(row.addr),
+             flags_text(row)});
+    }
+    table.print(out);
+}
+
 // One index as its screen lists it. Returns false when a film's table could not be read for
 // its scene names (the listing goes on; the command then exits 1).
 bool list_index(anim::Libraries& libraries, std::unique_ptr<lib::ScratchCore>& scratch,
@@ -259,150 +411,30 @@ bool list_index(anim::Libraries& libraries, std::unique_ptr<lib::ScratchCore>& s
     const std::string dsname = anim::index_dsname(index);
     bool readable = true;
     switch (index) {
-    case IndexId::upic: {
-        out << "UPIC.LIB LIST (FMT3), " << dsname << "\n";
-        Columns table({"ROW", "NAME", "KIND", "#PTS", "#HINGES", "#FRAMES", "REFS", "LEN",
-                       "ADDR BLK/OFF", "FLAGS"},
-                      "RLLRRRRRRL");
-        for (const IndexRow& row : rows) {
-            const bool set = row.kind == 0x02;
-            // FMT2's count (layouts.md section 2): NU - 1 - (HA - HU), from H NU, HU, NA, HA.
-            const int points = spec_h(row, 0) - 1 - (spec_h(row, 6) - spec_h(row, 2));
-            table.add({count_text(row.row), row_name(index, row), set ? "FRAME SET" : "UPIC",
-                       set ? "-" : std::to_string(points), set ? "-" : count_text(spec_h(row, 2)),
-                       set ? count_text(spec_h(row, 0)) : "-", count_text(row.refs),
-                       count_text(row.len), where_text(row), flags_text(row)});
-        }
-        table.print(out);
+    case IndexId::upic:
+        list_upic(rows, dsname, out);
         break;
-    }
-    case IndexId::spic: {
-        out << "SPIC.LIB LIST (FMT7), " << dsname << "\n";
-        Columns table({"ROW", "NAME", "KIND", "#ROWS", "#NODES", "#FRAMES", "REFS", "LEN",
-                       "ADDR BLK/OFF", "FLAGS"},
-                      "RLLRRRRRRL");
-        for (const IndexRow& row : rows) {
-            const bool set = row.kind == 0x02;
-            table.add({count_text(row.row), row.name, set ? "FRAME SET" : "SPIC",
-                       set ? "-" : count_text(spec_h(row, 0)),
-                       set ? "-" : count_text(spec_h(row, 2)),
-                       set ? count_text(spec_h(row, 0)) : "-", count_text(row.refs),
-                       count_text(row.len), where_text(row), flags_text(row)});
-        }
-        table.print(out);
+    case IndexId::spic:
+        list_spic(rows, dsname, out);
         break;
-    }
-    case IndexId::seq: {
-        out << "SEQ.LIB LIST (FMT11), " << dsname << "\n";
-        Columns table({"ROW", "NAME", "TYPE", "#FRAMES", "REFS", "ROWS", "ADDR BLK/ROW", "FLAGS"},
-                      "RLLRRRRL");
-        for (const IndexRow& row : rows) {
-            // ADDR is the entry's first row in ANIM.SEQ.LIB (layouts.md section 11).
-            const std::string at = std::to_string(row.addr / anim::seq_rows_per_block) + "/" +
-                                   std::to_string(row.addr % anim::seq_rows_per_block);
-            table.add(
-                {count_text(row.row), row.name,
-                 std::string(anim::sequence_mnemonic(static_cast<anim::SequenceCode>(row.kind))),
-                 count_text(spec_h(row, 0)), count_text(row.refs), count_text(row.len),
-                 row.on_tape() ? "TAPE" : at, flags_text(row)});
-        }
-        table.print(out);
+    case IndexId::seq:
+        list_seq(rows, dsname, out);
         break;
-    }
-    case IndexId::angt: {
-        out << "ANGT.LIB LIST, " << dsname << "\n";
-        Columns table({"ROW", "NAME", "#ROWS", "#KEYS", "REFS", "LEN", "ADDR BLK/OFF", "FLAGS"},
-                      "RLRRRRRL");
-        for (const IndexRow& row : rows) {
-            table.add({count_text(row.row), row.name, count_text(spec_h(row, 0)),
-                       count_text(spec_h(row, 2)), count_text(row.refs), count_text(row.len),
-                       where_text(row), flags_text(row)});
-        }
-        table.print(out);
+    case IndexId::angt:
+        list_angt(rows, dsname, out);
         break;
-    }
-    case IndexId::cc: {
-        out << "CONTROL CURVES (TCC.LIB, RSCC.LIB), " << dsname << "\n";
-        Columns table(
-            {"ROW", "NAME", "KIND", "#PTS", "LIBRARY", "REFS", "LEN", "ADDR BLK/OFF", "FLAGS"},
-            "RLLRLRRRL");
-        static constexpr std::array<const char*, 5> kinds{"?", "TCC", "ACC", "RCC", "SCC"};
-        for (const IndexRow& row : rows) {
-            const bool path = row.kind == 0x01 || row.kind == 0x02;
-            table.add({count_text(row.row), row.name, kinds.at(row.kind <= 4 ? row.kind : 0),
-                       count_text(spec_h(row, 0)), path ? "TCC.LIB" : "RSCC.LIB",
-                       count_text(row.refs), count_text(row.len), where_text(row),
-                       flags_text(row)});
-        }
-        table.print(out);
+    case IndexId::cc:
+        list_cc(rows, dsname, out);
         break;
-    }
-    case IndexId::scn: {
-        out << "SCN.LIB DATA (FMT15), " << dsname << "\n";
-        Columns table({"ROW", "NAME", "#ACTS", "#CAMS", "ACT BLK/OFF", "CIT BLK/OFF", "REFS",
-                       "FLAGS", "CODES"},
-                      "RLRRRRRLL");
-        for (const IndexRow& row : rows) {
-            // ADDR: the activity table in ACT.LIB; the LEN field: the camera table in CIT.LIB.
-            table.add({count_text(row.row), row.name, count_text(spec_h(row, 0)),
-                       count_text(spec_h(row, 2)), addr_text(row.addr), addr_text(row.len),
-                       count_text(row.refs), flags_text(row),
-                       codes_text(anim::get_f(std::span(row.specific).subspan(4, 4)))});
-        }
-        table.print(out);
+    case IndexId::scn:
+        list_scn(rows, dsname, out);
         break;
-    }
-    case IndexId::flm: {
-        out << "FLM.LIB NAMES (FMT20), " << dsname << "\n";
-        Columns table(
-            {"ROW", "NAME", "#SCENES", "#FRAMES", "REFS", "LEN", "ADDR BLK/OFF", "FLAGS", "CODES"},
-            "RLRRRRRLL");
-        for (const IndexRow& row : rows) {
-            // FMT20 shows the SCENES CONTAINED in each film: its table is read from SCNT.LIB.
-            std::string note;
-            if (!row.on_tape()) {
-                try {
-                    if (!scratch) {
-                        scratch = std::make_unique<lib::ScratchCore>();
-                    }
-                    const auto scenes =
-                        scratch->film_scenes(row.name, libraries.fetch(IndexId::flm, row.name));
-                    note = "SCENES CONTAINED:";
-                    for (const std::string& scene : scenes) {
-                        note += " " + scene;
-                    }
-                } catch (const std::exception& error) {
-                    note = std::string("SCENES CONTAINED: CANNOT BE READ: ") + error.what();
-                    readable = false;
-                }
-            }
-            table.add({count_text(row.row), row.name, count_text(spec_h(row, 0)),
-                       count_text(spec_h(row, 2)), count_text(row.refs), count_text(row.len),
-                       where_text(row), flags_text(row),
-                       codes_text(anim::get_f(std::span(row.specific).subspan(4, 4)))},
-                      note);
-        }
-        table.print(out);
+    case IndexId::flm:
+        readable = list_flm(rows, dsname, libraries, scratch, out);
         break;
-    }
-    case IndexId::seqfs: {
-        out << "FRAME SETS, " << dsname << "\n";
-        Columns table(
-            {"ROW", "NAME", "BASE SPIC", "KIND", "#FRAMES", "REFS", "LEN", "ITEM", "FLAGS"},
-            "RLLLRRRLL");
-        for (const IndexRow& row : rows) {
-            // ADDR is the row of the item in UPIC.INDEX (kind 1) or SPIC.INDEX (kind 2).
-            const bool structured = row.kind == 0x02;
-            table.add({count_text(row.row), row.name, row.name2.empty() ? "-" : row.name2,
-                       structured ? "S" : "U", count_text(spec_h(row, 0)), count_text(row.refs),
-                       count_text(row.len),
-                       std::string(structured ? "SPIC" : "UPIC") + ".INDEX ROW " +
-                           std::to_string(row.addr),
-                       flags_text(row)});
-        }
-        table.print(out);
+    case IndexId::seqfs:
+        list_seqfs(rows, dsname, out);
         break;
-    }
     }
     out << (rows.empty() ? std::string("NO ITEMS") : std::to_string(rows.size()) + " ITEM(S)")
         << "\n";
