@@ -296,93 +296,107 @@ emu::Transfer Display2250::move_bytes(emu::Subchannel& subchannel, std::uint32_t
 
 void Display2250::transfer(emu::Subchannel& subchannel) {
     emu::Ticks time = 0;
-    const emu::Ticks now = subchannel.now();
+    switch (static_cast<Command>(m_command)) {
+    case Command::write_buffer:
+    case Command::read_buffer:
+    case Command::read_cursor:
+        time = buffer_transfer(subchannel);
+        break;
+    case Command::set_address_stop:
+    case Command::set_address_start:
+    case Command::insert_cursor:
+        time = address_transfer(subchannel);
+        break;
+    default:
+        time = control_transfer(subchannel);
+        break;
+    }
+    m_command_timer.schedule(subchannel, time, Event::command_end);
+}
+
+emu::Ticks Display2250::buffer_transfer(emu::Subchannel& subchannel) {
     auto buffer_time = [&](const emu::Transfer& t) {
         return std::max(t.channel_ns, t.count * m_config.buffer_ns_per_byte);
     };
     const std::uint32_t size = static_cast<std::uint32_t>(m_buffer.size());
     const std::uint32_t from = std::min<std::uint32_t>(m_state.address, size);
-    switch (static_cast<Command>(m_command)) {
-    case Command::write_buffer: {
+    if (static_cast<Command>(m_command) == Command::write_buffer) {
         // Write Buffer does not stop regeneration (GAM's UNB write); a pass under way shows
         // the new bytes from the next pass on.
         const emu::Transfer t = move_bytes(subchannel, from, size, false);
         m_state.address = static_cast<std::uint16_t>(from + t.count);
-        time = buffer_time(t);
         if (!t.ended) {
             // The channel has more bytes than the buffer has room: a write past the end.
             set_condition(Sense0::buffer_address_check, 0, m_state.address);
             m_end_status = unit_check;
         }
-        break;
+        return buffer_time(t);
     }
-    case Command::read_buffer:
-    case Command::read_cursor: {
-        std::uint32_t to = size;
-        if (static_cast<Command>(m_command) == Command::read_cursor && m_has_cursor) {
-            to = std::max<std::uint32_t>(from, m_cursor);
-        }
-        const emu::Transfer t = move_bytes(subchannel, from, to, true);
-        m_state.address = static_cast<std::uint16_t>(from + t.count);
-        time = buffer_time(t);
-        if (!t.ended && static_cast<Command>(m_command) == Command::read_buffer) {
-            set_condition(Sense0::buffer_address_check, 0, m_state.address);
-            m_end_status = unit_check;
-        }
-        break;
+    std::uint32_t to = size;
+    if (static_cast<Command>(m_command) == Command::read_cursor && m_has_cursor) {
+        to = std::max<std::uint32_t>(from, m_cursor);
     }
-    case Command::set_address_stop:
-    case Command::set_address_start: {
-        const auto address = read_address(subchannel, time);
-        if (!address) {
-            break;
-        }
-        stop_regeneration(now);
-        m_state.address = *address;
-        if (static_cast<Command>(m_command) == Command::set_address_start) {
-            // Start resets graphic and character mode (GA27-2721 p.37).
-            m_state.mode = DisplayMode::none;
-            m_state.timer_seen = false;
-            m_origin = static_cast<std::uint16_t>(*address + (*address & 1));
-            if (m_origin >= size) {
-                m_origin = 0;
-            }
-        }
-        break;
+    const emu::Transfer t = move_bytes(subchannel, from, to, true);
+    m_state.address = static_cast<std::uint16_t>(from + t.count);
+    if (!t.ended && static_cast<Command>(m_command) == Command::read_buffer) {
+        set_condition(Sense0::buffer_address_check, 0, m_state.address);
+        m_end_status = unit_check;
     }
-    case Command::insert_cursor: {
-        const auto address = read_address(subchannel, time);
-        if (address) {
-            m_has_cursor = true;
-            m_cursor = *address;
-            m_cursor_unprotected = false; // known once a regeneration draws it
-        }
-        break;
+    return buffer_time(t);
+}
+
+emu::Ticks Display2250::address_transfer(emu::Subchannel& subchannel) {
+    emu::Ticks time = 0;
+    const emu::Ticks now = subchannel.now();
+    const auto address = read_address(subchannel, time);
+    if (!address) {
+        return time;
     }
+    if (static_cast<Command>(m_command) == Command::insert_cursor) {
+        m_has_cursor = true;
+        m_cursor = *address;
+        m_cursor_unprotected = false; // known once a regeneration draws it
+        return time;
+    }
+    stop_regeneration(now);
+    m_state.address = *address;
+    if (static_cast<Command>(m_command) == Command::set_address_start) {
+        // Start resets graphic and character mode (GA27-2721 p.37).
+        m_state.mode = DisplayMode::none;
+        m_state.timer_seen = false;
+        m_origin = static_cast<std::uint16_t>(*address + (*address & 1));
+        if (m_origin >= m_buffer.size()) {
+            m_origin = 0;
+        }
+    }
+    return time;
+}
+
+emu::Ticks Display2250::control_transfer(emu::Subchannel& subchannel) {
+    switch (static_cast<Command>(m_command)) {
     case Command::remove_cursor:
     case Command::sound_alarm: {
         std::array<std::uint8_t, 2> ignored{};
-        time = subchannel.from_storage(ignored).channel_ns;
+        const emu::Ticks time = subchannel.from_storage(ignored).channel_ns;
         if (static_cast<Command>(m_command) == Command::remove_cursor) {
             m_has_cursor = false;
         } else {
             ++m_alarms;
         }
-        break;
+        return time;
     }
     case Command::set_indicators: {
         std::array<std::uint8_t, 4> lamps{};
         const emu::Transfer t = subchannel.from_storage(lamps);
-        time = t.channel_ns;
         m_indicators = (std::uint32_t{lamps[0]} << 24) | (std::uint32_t{lamps[1]} << 16) |
                        (std::uint32_t{lamps[2]} << 8) | lamps[3];
-        break;
+        return t.channel_ns;
     }
     case Command::read_manual_input: {
-        time = subchannel.to_storage(m_manual_input).channel_ns;
+        const emu::Ticks time = subchannel.to_storage(m_manual_input).channel_ns;
         m_manual_input = {};
         m_keyboard_locked = false;
-        break;
+        return time;
     }
     case Command::read_xy: {
         const auto x = static_cast<std::uint16_t>(m_state.x << 2);
@@ -390,13 +404,11 @@ void Display2250::transfer(emu::Subchannel& subchannel) {
         const std::array<std::uint8_t, 4> xy{
             static_cast<std::uint8_t>(x >> 8), static_cast<std::uint8_t>(x),
             static_cast<std::uint8_t>(y >> 8), static_cast<std::uint8_t>(y)};
-        time = subchannel.to_storage(xy).channel_ns;
-        break;
+        return subchannel.to_storage(xy).channel_ns;
     }
     default:
-        break;
+        return 0;
     }
-    m_command_timer.schedule(subchannel, time, Event::command_end);
 }
 
 void Display2250::on_event(std::uint16_t kind, std::uint32_t arg, emu::Subchannel& subchannel) {

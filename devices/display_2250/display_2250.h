@@ -152,6 +152,10 @@ private:
     void raise_attention();
     bool accept_manual_input(std::uint8_t flags, std::uint8_t key);
     void transfer(emu::Subchannel& subchannel);
+    // The command's data transfer by kind; each returns its time.
+    emu::Ticks buffer_transfer(emu::Subchannel& subchannel);  // Write/Read Buffer, Read Cursor
+    emu::Ticks address_transfer(emu::Subchannel& subchannel); // Set Address, Insert Cursor
+    emu::Ticks control_transfer(emu::Subchannel& subchannel); // the other commands' bytes
     emu::Transfer move_bytes(emu::Subchannel& subchannel, std::uint32_t from, std::uint32_t to,
                              bool to_storage);
     std::optional<std::uint16_t> read_address(emu::Subchannel& subchannel, emu::Ticks& time);

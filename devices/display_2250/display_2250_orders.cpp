@@ -70,6 +70,22 @@ private:
 
     // Each returns the item's time; effects go into the state, strokes and counters.
     emu::Ticks order(std::uint16_t at, std::uint8_t mc);
+    emu::Ticks data_item(std::uint16_t at, std::uint16_t word); // by the mode set
+    // What an item changed, to take it back when it would end past the pass's limit.
+    struct ItemMark {
+        BeamState state;
+        RegenerationReport counters;
+        std::size_t strokes = 0;
+        std::size_t writes = 0;
+    };
+    void take_back(const ItemMark& mark);
+    // An order's groups: each does its order, or says it is not one of its group. `ended`:
+    // the order stopped regeneration and counted itself.
+    enum class OrderDone { done, ended, invalid, address_fault, not_mine };
+    OrderDone mode_order(std::uint8_t mc, std::uint16_t length, std::uint16_t next);
+    OrderDone detect_order(std::uint8_t mc, std::uint16_t length, std::uint16_t next);
+    OrderDone buffer_order(std::uint16_t at, std::uint8_t mc, std::uint16_t& next,
+                           emu::Ticks& cost);
     emu::Ticks absolute(std::uint16_t at, std::uint16_t xw);
     emu::Ticks incremental(std::uint16_t at, std::uint16_t word);
     emu::Ticks characters(std::uint16_t at, std::uint16_t word);
@@ -116,68 +132,94 @@ bool Pass::add_stroke(Stroke stroke, std::uint16_t at, bool in_character) {
 }
 
 emu::Ticks Pass::order(std::uint16_t at, std::uint8_t mc) {
-    BeamState& s = state();
     const RegenerationTiming& tm = m_setup.timing;
     const std::uint16_t length = Order::length(mc);
     emu::Ticks cost = (length / 2) * tm.byte_pair_ns;
-    auto invalid = [&] {
-        report().bytes_executed += 2;
-        fail(RegenerationEnd::invalid_order, Sense1::invalid_order, at);
-        return tm.byte_pair_ns;
-    };
-    auto address_fault = [&] {
+    std::uint16_t next = advance(at, length);
+    OrderDone done = mode_order(mc, length, next);
+    if (done == OrderDone::not_mine) {
+        done = detect_order(mc, length, next);
+    }
+    if (done == OrderDone::not_mine) {
+        done = buffer_order(at, mc, next, cost);
+    }
+    switch (done) {
+    case OrderDone::done:
+        break;
+    case OrderDone::ended:
+        return cost;
+    case OrderDone::address_fault:
         report().bytes_executed += length;
         fail(RegenerationEnd::address_out_of_buffer, Sense1::address_out_of_buffer, at);
         return cost;
-    };
-    const std::uint16_t operand = read16(at + 2u);
-    std::uint16_t next = advance(at, length);
+    case OrderDone::not_mine:
+    case OrderDone::invalid:
+        report().bytes_executed += 2;
+        fail(RegenerationEnd::invalid_order, Sense1::invalid_order, at);
+        return tm.byte_pair_ns;
+    }
+    report().bytes_executed += length;
+    ++report().orders_executed;
+    state().address = next;
+    return cost;
+}
+
+Pass::OrderDone Pass::mode_order(std::uint8_t mc, std::uint16_t length, std::uint16_t next) {
+    BeamState& s = state();
     switch (mc) {
     case Order::absolute_point:
         s.mode = DisplayMode::absolute_point;
-        break;
+        return OrderDone::done;
     case Order::absolute_vector:
         s.mode = DisplayMode::absolute_vector;
-        break;
+        return OrderDone::done;
     case Order::incremental_point:
     case Order::incremental_vector:
         if (!m_setup.incremental_feature) {
-            return invalid();
+            return OrderDone::invalid;
         }
         s.mode = mc == Order::incremental_point ? DisplayMode::incremental_point
                                                 : DisplayMode::incremental_vector;
-        break;
+        return OrderDone::done;
     case Order::character_basic:
     case Order::character_large:
     case Order::character_basic_protected:
     case Order::character_large_protected:
         if (!m_setup.character_generator) {
-            return invalid();
+            return OrderDone::invalid;
         }
         s.mode = DisplayMode::character;
         s.large = (mc & 0x01) != 0;
         s.protect = (mc & 0x04) != 0;
-        break;
+        return OrderDone::done;
     case Order::no_operation:
     case Order::no_operation_4:
-        break;
+        return OrderDone::done;
     case Order::end_order_sequence:
         report().bytes_executed += length;
         ++report().orders_executed;
         fail(RegenerationEnd::end_order_sequence, Sense1::end_order_sequence, next);
-        return cost;
+        return OrderDone::ended;
     case Order::start_regeneration_timer:
         s.timer_seen = true; // only ever the first item of a pass: the device timed the wait
-        break;
+        return OrderDone::done;
+    default:
+        return OrderDone::not_mine;
+    }
+}
+
+Pass::OrderDone Pass::detect_order(std::uint8_t mc, std::uint16_t length, std::uint16_t next) {
+    BeamState& s = state();
+    switch (mc) {
     case Order::defer_detects:
         s.defer = true;
-        break;
+        return OrderDone::done;
     case Order::enable_switch_detect:
         s.pen = PenEnable::switch_required;
-        break;
+        return OrderDone::done;
     case Order::enable_no_switch_detect:
         s.pen = PenEnable::no_switch;
-        break;
+        return OrderDone::done;
     case Order::permit_detect_interrupts:
         s.defer = false;
         if (s.detect_pending) {
@@ -189,39 +231,45 @@ emu::Ticks Pass::order(std::uint16_t at, std::uint8_t mc) {
                 (s.pending_in_character ? Sense1::detect_in_character : 0));
             fail(RegenerationEnd::light_pen_detect, bits, s.pending_address);
             s.address = next;
-            return cost;
+            return OrderDone::ended;
         }
-        break;
+        return OrderDone::done;
     case Order::disable_detects:
         s.pen = PenEnable::off;
         s.detect_pending = false;
-        break;
-    case Order::store_xy: {
-        const auto to = static_cast<std::uint16_t>(operand & 0xFFFE);
+        return OrderDone::done;
+    default:
+        return OrderDone::not_mine;
+    }
+}
+
+Pass::OrderDone Pass::buffer_order(std::uint16_t at, std::uint8_t mc, std::uint16_t& next,
+                                   emu::Ticks& cost) {
+    BeamState& s = state();
+    const RegenerationTiming& tm = m_setup.timing;
+    const auto to = static_cast<std::uint16_t>(read16(at + 2u) & 0xFFFE);
+    switch (mc) {
+    case Order::store_xy:
         if (to + 4u > m_size) {
-            return address_fault();
+            return OrderDone::address_fault;
         }
         store16(to, static_cast<std::uint16_t>(s.x << 2));
         store16(static_cast<std::uint16_t>(to + 2), static_cast<std::uint16_t>(s.y << 2));
         cost += 2 * tm.buffer_store_ns;
-        break;
-    }
+        return OrderDone::done;
     case Order::move_immediate_address:
-    case Order::move_immediate_data: {
-        const auto to = static_cast<std::uint16_t>(operand & 0xFFFE);
+    case Order::move_immediate_data:
         if (to + 2u > m_size) {
-            return address_fault();
+            return OrderDone::address_fault;
         }
         store16(to, read16(at + 4u));
         cost += tm.buffer_store_ns;
-        break;
-    }
+        return OrderDone::done;
     case Order::transfer:
     case Order::transfer_on_detect:
     case Order::transfer_on_no_detect: {
-        const auto to = static_cast<std::uint16_t>(operand & 0xFFFE);
         if (to >= m_size) {
-            return address_fault();
+            return OrderDone::address_fault;
         }
         const bool take = mc == Order::transfer ||
                           (mc == Order::transfer_on_detect ? s.detect_pending : !s.detect_pending);
@@ -231,15 +279,11 @@ emu::Ticks Pass::order(std::uint16_t at, std::uint8_t mc) {
         if (take) {
             next = to;
         }
-        break;
+        return OrderDone::done;
     }
     default:
-        return invalid();
+        return OrderDone::not_mine;
     }
-    report().bytes_executed += length;
-    ++report().orders_executed;
-    s.address = next;
-    return cost;
 }
 
 emu::Ticks Pass::absolute(std::uint16_t at, std::uint16_t xw) {
@@ -401,9 +445,41 @@ emu::Ticks Pass::characters(std::uint16_t at, std::uint16_t word) {
     return std::max(tm.byte_pair_ns, spent);
 }
 
+emu::Ticks Pass::data_item(std::uint16_t at, std::uint16_t word) {
+    BeamState& s = state();
+    switch (s.mode) {
+    case DisplayMode::none:
+        // After a start or reset, data is skipped until an order (GA27-2721 p.37).
+        report().bytes_executed += 2;
+        s.address = advance(at, 2);
+        return m_setup.timing.byte_pair_ns;
+    case DisplayMode::absolute_point:
+    case DisplayMode::absolute_vector:
+        return absolute(at, word);
+    case DisplayMode::incremental_point:
+    case DisplayMode::incremental_vector:
+        return incremental(at, word);
+    case DisplayMode::character:
+        return characters(at, word);
+    }
+    return 0;
+}
+
+void Pass::take_back(const ItemMark& mark) {
+    state() = mark.state;
+    report() = mark.counters;
+    m_result.regeneration.strokes.resize(mark.strokes);
+    m_result.writes.resize(mark.writes);
+    for (auto it = m_undo.rbegin(); it != m_undo.rend(); ++it) {
+        m_local[it->first] = static_cast<std::uint8_t>(it->second >> 8);
+        m_local[it->first + 1u] = static_cast<std::uint8_t>(it->second);
+    }
+    m_result.sense1 = 0;
+    m_stop.reset();
+}
+
 PassResult Pass::run() {
     BeamState& s = state();
-    const RegenerationTiming& tm = m_setup.timing;
     if ((s.address & 1) != 0) {
         s.address = advance(s.address, 1); // an odd start goes on to the next even address
     }
@@ -424,48 +500,15 @@ PassResult Pass::run() {
             break;
         }
         // Keep what is needed to take the item back if it would end past the limit.
-        const BeamState saved = s;
-        const RegenerationReport counters = report();
-        const std::size_t stroke_mark = m_result.regeneration.strokes.size();
-        const std::size_t write_mark = m_result.writes.size();
+        const ItemMark mark{s, report(), m_result.regeneration.strokes.size(),
+                            m_result.writes.size()};
         m_undo.clear();
         m_item_elapsed = 0;
-        emu::Ticks cost = 0;
-        if (is_order) {
-            cost = order(at, static_cast<std::uint8_t>(word));
-        } else {
-            switch (s.mode) {
-            case DisplayMode::none:
-                // After a start or reset, data is skipped until an order (GA27-2721 p.37).
-                report().bytes_executed += 2;
-                s.address = advance(at, 2);
-                cost = tm.byte_pair_ns;
-                break;
-            case DisplayMode::absolute_point:
-            case DisplayMode::absolute_vector:
-                cost = absolute(at, word);
-                break;
-            case DisplayMode::incremental_point:
-            case DisplayMode::incremental_vector:
-                cost = incremental(at, word);
-                break;
-            case DisplayMode::character:
-                cost = characters(at, word);
-                break;
-            }
-        }
+        const emu::Ticks cost =
+            is_order ? order(at, static_cast<std::uint8_t>(word)) : data_item(at, word);
         if (m_now + cost > m_setup.limit_ns) {
             // The item would end after the limit: it does not happen in this pass.
-            s = saved;
-            report() = counters;
-            m_result.regeneration.strokes.resize(stroke_mark);
-            m_result.writes.resize(write_mark);
-            for (auto it = m_undo.rbegin(); it != m_undo.rend(); ++it) {
-                m_local[it->first] = static_cast<std::uint8_t>(it->second >> 8);
-                m_local[it->first + 1u] = static_cast<std::uint8_t>(it->second);
-            }
-            m_result.sense1 = 0;
-            m_stop.reset();
+            take_back(mark);
             why = m_setup.limit_end;
             break;
         }
