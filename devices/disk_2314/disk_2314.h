@@ -251,6 +251,9 @@ private:
     void reach_search(emu::Subchannel& subchannel);
     void reach_read(emu::Subchannel& subchannel);
     void reach_write(emu::Subchannel& subchannel);
+    // A write's unit check with its sense; the track written when it fits and is well formed.
+    void reject_write(std::uint8_t byte0, std::uint8_t byte1);
+    void commit_write(CkdTrack updated);
 
     std::unique_ptr<ControlUnit2314> m_own_control_unit;
     ControlUnit2314& m_control_unit;

@@ -483,10 +483,6 @@ void Disk2314::reach_write(emu::Subchannel& subchannel) {
         }
         return bytes;
     };
-    auto fail = [&](std::uint8_t byte0, std::uint8_t byte1) {
-        check(byte0, byte1);
-        m_op.status_bits |= emu::UnitStatus::unit_check;
-    };
     CkdTrack updated = m_track;
     bool erase_to_index = false;
     if (command == code(Command::write_data) || command == code(Command::write_key_data)) {
@@ -500,7 +496,7 @@ void Disk2314::reach_write(emu::Subchannel& subchannel) {
         if (ha.flag != 0 || ha.cylinder != m_cylinder || ha.head != m_head) {
             // The image keeps every track at the slot its HA names: no other HA can be stored.
             m_last_error = "2314 Write HA: the home address must name its own track";
-            fail(Sense2314::command_reject, 0);
+            reject_write(Sense2314::command_reject, 0);
         }
         updated.records.clear();
     } else {
@@ -521,23 +517,7 @@ void Disk2314::reach_write(emu::Subchannel& subchannel) {
         }
     }
     if (m_op.status_bits == 0) {
-        std::vector<CkdCount> counts;
-        for (const CkdRecord& r : updated.records) {
-            counts.push_back(r.count);
-        }
-        if (!Capacity2314::fits(counts)) {
-            fail(0, Sense2314::track_overrun);
-        } else if (auto problem = CkdImage::structure_problem(updated)) {
-            m_last_error = "2314 write: " + *problem;
-            fail(Sense2314::command_reject, 0);
-        } else {
-            CkdTrack before = std::move(m_track);
-            m_track = std::move(updated);
-            if (!store_track()) {
-                m_track = std::move(before);
-                m_op.status_bits |= emu::UnitStatus::unit_check;
-            }
-        }
+        commit_write(std::move(updated));
     }
     if (erase_to_index) {
         m_op.field_end_ns = at_position(m_op.reach_ns + 1, 0);
@@ -554,6 +534,31 @@ void Disk2314::reach_write(emu::Subchannel& subchannel) {
     m_index_passes = 0;
     const emu::Ticks end = std::max(m_op.field_end_ns, m_op.reach_ns + channel_ns);
     m_timer.schedule(subchannel, end - subchannel.now(), Event::finish);
+}
+
+void Disk2314::reject_write(std::uint8_t byte0, std::uint8_t byte1) {
+    check(byte0, byte1);
+    m_op.status_bits |= emu::UnitStatus::unit_check;
+}
+
+void Disk2314::commit_write(CkdTrack updated) {
+    std::vector<CkdCount> counts;
+    for (const CkdRecord& r : updated.records) {
+        counts.push_back(r.count);
+    }
+    if (!Capacity2314::fits(counts)) {
+        reject_write(0, Sense2314::track_overrun);
+    } else if (auto problem = CkdImage::structure_problem(updated)) {
+        m_last_error = "2314 write: " + *problem;
+        reject_write(Sense2314::command_reject, 0);
+    } else {
+        CkdTrack before = std::move(m_track);
+        m_track = std::move(updated);
+        if (!store_track()) {
+            m_track = std::move(before);
+            m_op.status_bits |= emu::UnitStatus::unit_check;
+        }
+    }
 }
 
 } // namespace dev

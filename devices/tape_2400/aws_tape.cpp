@@ -47,6 +47,44 @@ std::string hex2(std::uint8_t value) {
     return emu::hex_constant(value, 2);
 }
 
+// A chunk header's fields checked against the chunk before it; throws InputError beginning
+// with where() (built only then).
+template <typename Where>
+void check_chunk_header(const ChunkHeader& header, std::uint16_t previous, bool in_block,
+                        const Where& where) {
+    if (header.previous != previous) {
+        throw emu::InputError(where() + ": the previous-length field says " +
+                              std::to_string(header.previous) + " but the chunk before holds " +
+                              std::to_string(previous) + " bytes");
+    }
+    if ((header.flags1 & AwsTape::flag_compression) != 0) {
+        throw emu::InputError(where() + ": flags " + hex2(header.flags1) +
+                              " mark a compressed HET chunk, not AWS (hetupd -d converts it)");
+    }
+    if (header.flags2 != 0 || (header.flags1 & 0x1C) != 0) {
+        throw emu::InputError(where() + ": wrong chunk header (flags " + hex2(header.flags1) + " " +
+                              hex2(header.flags2) + ")");
+    }
+    if ((header.flags1 & AwsTape::flag_tape_mark) != 0) {
+        if (header.flags1 != AwsTape::flag_tape_mark || header.length != 0 || in_block) {
+            throw emu::InputError(where() + ": wrong tape mark header (length " +
+                                  std::to_string(header.length) + ", flags " + hex2(header.flags1) +
+                                  (in_block ? ", inside a block)" : ")"));
+        }
+        return;
+    }
+    const bool starts = (header.flags1 & AwsTape::flag_start_of_record) != 0;
+    if (header.length == 0 || starts == in_block) {
+        throw emu::InputError(
+            where() + ": wrong chunk header (length " + std::to_string(header.length) + ", flags " +
+            hex2(header.flags1) + ", " +
+            (header.length == 0
+                 ? "an empty chunk"
+                 : (in_block ? "a new record starts inside a block" : "no start of record")) +
+            ")");
+    }
+}
+
 [[noreturn]] void throw_errno(const std::filesystem::path& path, const char* what) {
     throw std::system_error(errno, std::generic_category(),
                             "AWS tape image '" + path.string() + "': " + what);
@@ -193,25 +231,8 @@ void AwsTape::scan() {
         std::array<std::uint8_t, header_bytes> bytes{};
         read_at(offset, bytes);
         const ChunkHeader header = decode_header(bytes);
-        if (header.previous != previous) {
-            throw emu::InputError(where(offset) + ": the previous-length field says " +
-                                  std::to_string(header.previous) + " but the chunk before holds " +
-                                  std::to_string(previous) + " bytes");
-        }
-        if ((header.flags1 & flag_compression) != 0) {
-            throw emu::InputError(where(offset) + ": flags " + hex2(header.flags1) +
-                                  " mark a compressed HET chunk, not AWS (hetupd -d converts it)");
-        }
-        if (header.flags2 != 0 || (header.flags1 & 0x1C) != 0) {
-            throw emu::InputError(where(offset) + ": wrong chunk header (flags " +
-                                  hex2(header.flags1) + " " + hex2(header.flags2) + ")");
-        }
+        check_chunk_header(header, previous, in_block, [&] { return where(offset); });
         if ((header.flags1 & flag_tape_mark) != 0) {
-            if (header.flags1 != flag_tape_mark || header.length != 0 || in_block) {
-                throw emu::InputError(where(offset) + ": wrong tape mark header (length " +
-                                      std::to_string(header.length) + ", flags " +
-                                      hex2(header.flags1) + (in_block ? ", inside a block)" : ")"));
-            }
             m_blocks.push_back(AwsBlock{.offset = offset,
                                         .end = offset + header_bytes,
                                         .length = 0,
@@ -222,15 +243,6 @@ void AwsTape::scan() {
             continue;
         }
         const bool starts = (header.flags1 & flag_start_of_record) != 0;
-        if (header.length == 0 || starts == in_block) {
-            throw emu::InputError(
-                where(offset) + ": wrong chunk header (length " + std::to_string(header.length) +
-                ", flags " + hex2(header.flags1) + ", " +
-                (header.length == 0
-                     ? "an empty chunk"
-                     : (in_block ? "a new record starts inside a block" : "no start of record")) +
-                ")");
-        }
         if (size - offset - header_bytes < header.length) {
             throw emu::InputError(where(in_block ? current.offset : offset) +
                                   ": truncated block: the chunk at byte offset " +

@@ -392,6 +392,56 @@ void read_unlabelled(AwsTape& tape, TapeDirectory& directory) {
     tape.rewind();
 }
 
+// One data set's labels and data after its HDR1; the reason when the tape ends inside it.
+std::optional<std::string> read_labelled_file(DirectoryReader& reader, AwsTape& tape,
+                                              TapeFile& file) {
+    file.hdr1 = reader.parse(parse_label1);
+    reader.skip();
+    if (reader.peek_label() == std::optional<std::string>("HDR2")) {
+        file.hdr2 = reader.parse(parse_label2);
+        reader.skip();
+    }
+    while (is_label(reader.peek_label(), {"HDR", "UHL"})) {
+        reader.skip();
+    }
+    if (reader.at_end()) {
+        return "the tape ends after its header labels";
+    }
+    reader.expect_tape_mark("the header labels of data set " + std::to_string(file.number));
+    count_data(tape, file);
+    if (reader.at_end()) {
+        return "the tape ends in its data, before the tape mark after it";
+    }
+    reader.skip();
+    if (reader.at_end()) {
+        return "the tape ends before its trailer labels";
+    }
+    const auto trailer = reader.peek_label();
+    if (trailer != std::optional<std::string>("EOF1") &&
+        trailer != std::optional<std::string>("EOV1")) {
+        reader.fail("expected the EOF1 (or EOV1) label of data set " + std::to_string(file.number));
+    }
+    file.eof1 = reader.parse(parse_label1);
+    if (file.eof1->block_count != file.blocks % 1'000'000) {
+        reader.fail(file.eof1->id + " says " + std::to_string(file.eof1->block_count) +
+                    " blocks, data set " + std::to_string(file.number) + " has " +
+                    std::to_string(file.blocks));
+    }
+    reader.skip();
+    if (is_label(reader.peek_label(), {"EOF2", "EOV2"})) {
+        file.eof2 = reader.parse(parse_label2);
+        reader.skip();
+    }
+    while (is_label(reader.peek_label(), {"EOF", "EOV", "UTL"})) {
+        reader.skip();
+    }
+    if (reader.at_end()) {
+        return "the tape ends after its trailer labels, before their tape mark";
+    }
+    reader.expect_tape_mark("the trailer labels of data set " + std::to_string(file.number));
+    return std::nullopt;
+}
+
 } // namespace
 
 TapeDirectory read_directory(AwsTape& tape) {
@@ -421,62 +471,14 @@ TapeDirectory read_directory(AwsTape& tape) {
         TapeFile file;
         file.number = directory.files.size() + 1;
         const std::size_t start = reader.position();
-        // The tape ends inside this data set (an append killed part way): keep the files
-        // before it, report this one, and append over it.
-        auto cut_short = [&](const std::string& reason) {
+        if (const auto reason = read_labelled_file(reader, tape, file)) {
+            // The tape ends inside this data set (an append killed part way): keep the files
+            // before it, report this one, and append over it.
             directory.incomplete = file;
-            directory.incomplete_reason = reason;
+            directory.incomplete_reason = *reason;
             directory.append_position = start;
-        };
-        file.hdr1 = reader.parse(parse_label1);
-        reader.skip();
-        if (reader.peek_label() == std::optional<std::string>("HDR2")) {
-            file.hdr2 = reader.parse(parse_label2);
-            reader.skip();
-        }
-        while (is_label(reader.peek_label(), {"HDR", "UHL"})) {
-            reader.skip();
-        }
-        if (reader.at_end()) {
-            cut_short("the tape ends after its header labels");
             break;
         }
-        reader.expect_tape_mark("the header labels of data set " + std::to_string(file.number));
-        count_data(tape, file);
-        if (reader.at_end()) {
-            cut_short("the tape ends in its data, before the tape mark after it");
-            break;
-        }
-        reader.skip();
-        if (reader.at_end()) {
-            cut_short("the tape ends before its trailer labels");
-            break;
-        }
-        const auto trailer = reader.peek_label();
-        if (trailer != std::optional<std::string>("EOF1") &&
-            trailer != std::optional<std::string>("EOV1")) {
-            reader.fail("expected the EOF1 (or EOV1) label of data set " +
-                        std::to_string(file.number));
-        }
-        file.eof1 = reader.parse(parse_label1);
-        if (file.eof1->block_count != file.blocks % 1'000'000) {
-            reader.fail(file.eof1->id + " says " + std::to_string(file.eof1->block_count) +
-                        " blocks, data set " + std::to_string(file.number) + " has " +
-                        std::to_string(file.blocks));
-        }
-        reader.skip();
-        if (is_label(reader.peek_label(), {"EOF2", "EOV2"})) {
-            file.eof2 = reader.parse(parse_label2);
-            reader.skip();
-        }
-        while (is_label(reader.peek_label(), {"EOF", "EOV", "UTL"})) {
-            reader.skip();
-        }
-        if (reader.at_end()) {
-            cut_short("the tape ends after its trailer labels, before their tape mark");
-            break;
-        }
-        reader.expect_tape_mark("the trailer labels of data set " + std::to_string(file.number));
         directory.files.push_back(file);
     }
     tape.rewind();
