@@ -214,9 +214,19 @@ private:
     }
 
     void check_vtoc() {
+        std::size_t format0 = read_vtoc();
+        std::map<std::string, Cchhr> names;
+        for (const auto& [at, dscb] : m_vtoc) {
+            check_dscb(at, dscb, names, format0);
+        }
+        check_orphan_format3s();
+        check_format4_counts(format0);
+    }
+
+    // The DSCBs of the VTOC's tracks into m_vtoc; returns the F0 count its free slots make.
+    std::size_t read_vtoc() {
         const Extent& vtoc = m_f4.vtoc_extent;
         std::size_t format0 = 0;
-        std::map<std::string, Cchhr> names;
         for (TrackNumber t = vtoc.first_track(); t <= vtoc.last_track(); ++t) {
             if (!m_tracks[t]) {
                 continue;
@@ -239,44 +249,50 @@ private:
             }
             format0 += 25 - std::min<std::size_t>(25, records.size() - 1);
         }
-        for (const auto& [at, dscb] : m_vtoc) {
-            switch (dscb.format()) {
-            case DscbFormat::f0:
-                if (!dscb.all_zero()) {
-                    error(at, "", "an F0 (unused) DSCB that is not all zeros");
-                }
-                ++format0;
-                break;
-            case DscbFormat::f1: {
-                Dataset dataset{at, Format1Dscb::decode(dscb), {}, {}};
-                if (names.contains(dataset.f1.dsname)) {
-                    error(at, dataset.f1.dsname,
-                          "the name is also in the F1 at " + cchhr_text(names[dataset.f1.dsname]));
-                }
-                names[dataset.f1.dsname] = at;
-                if (check_format1(dataset)) {
-                    m_datasets.push_back(dataset);
-                }
-                break;
+        return format0;
+    }
+
+    // One DSCB by its format; a good F1 becomes a dataset.
+    void check_dscb(const Cchhr& at, const DscbRecord& dscb, std::map<std::string, Cchhr>& names,
+                    std::size_t& format0) {
+        switch (dscb.format()) {
+        case DscbFormat::f0:
+            if (!dscb.all_zero()) {
+                error(at, "", "an F0 (unused) DSCB that is not all zeros");
             }
-            case DscbFormat::f3:
-                if (!std::all_of(dscb.key.begin(), dscb.key.begin() + 4,
-                                 [](auto b) { return b == 0x03; })) {
-                    error(at, "", "an F3 DSCB whose key does not begin with 4 x X'03'");
-                }
-                break;
-            case DscbFormat::f4:
-                if (at != m_label.vtoc) {
-                    error(at, "", "a second F4 DSCB");
-                }
-                break;
-            case DscbFormat::f5:
-                break;
-            default:
-                error(at, "", "a DSCB of unknown format X'" + hex(dscb.data[0]) + "'");
+            ++format0;
+            break;
+        case DscbFormat::f1: {
+            Dataset dataset{at, Format1Dscb::decode(dscb), {}, {}};
+            if (names.contains(dataset.f1.dsname)) {
+                error(at, dataset.f1.dsname,
+                      "the name is also in the F1 at " + cchhr_text(names[dataset.f1.dsname]));
             }
+            names[dataset.f1.dsname] = at;
+            if (check_format1(dataset)) {
+                m_datasets.push_back(dataset);
+            }
+            break;
         }
-        // Orphan F3s.
+        case DscbFormat::f3:
+            if (!std::all_of(dscb.key.begin(), dscb.key.begin() + 4,
+                             [](auto b) { return b == 0x03; })) {
+                error(at, "", "an F3 DSCB whose key does not begin with 4 x X'03'");
+            }
+            break;
+        case DscbFormat::f4:
+            if (at != m_label.vtoc) {
+                error(at, "", "a second F4 DSCB");
+            }
+            break;
+        case DscbFormat::f5:
+            break;
+        default:
+            error(at, "", "a DSCB of unknown format X'" + hex(dscb.data[0]) + "'");
+        }
+    }
+
+    void check_orphan_format3s() {
         for (const auto& [at, dscb] : m_vtoc) {
             if (dscb.format() != DscbFormat::f3) {
                 continue;
@@ -289,6 +305,10 @@ private:
                           : "an F3 DSCB no F1 points at");
             }
         }
+    }
+
+    // DS4HPCHR against the last F1, DS4DSREC against the F0s counted.
+    void check_format4_counts(std::size_t format0) {
         Cchhr highest{};
         for (const Dataset& dataset : m_datasets) {
             highest = std::max(highest, dataset.at);
@@ -341,6 +361,22 @@ private:
             error(dataset.at, name, "DS1NOEPV is " + std::to_string(f1.extent_count) + " (1-16)");
             return false;
         }
+        const std::optional<std::vector<Extent>> extents = format1_extents(dataset);
+        if (!extents) {
+            return false;
+        }
+        for (std::size_t i = 0; i < extents->size(); ++i) {
+            if (!check_extent(dataset, i, (*extents)[i])) {
+                usable = false;
+            }
+        }
+        return usable;
+    }
+
+    // The F1's three extents and, past three, its F3's thirteen; nothing when the F3 is missing.
+    std::optional<std::vector<Extent>> format1_extents(const Dataset& dataset) {
+        const Format1Dscb& f1 = dataset.f1;
+        const std::string& name = f1.dsname;
         std::vector<Extent> extents(f1.extents.begin(), f1.extents.end());
         if (f1.extent_count > 3) {
             const auto f3 = std::find_if(m_vtoc.begin(), m_vtoc.end(),
@@ -350,7 +386,7 @@ private:
                       "DS1PTRDS " + cchhr_text(f1.next) +
                           " does not lead to an F3 DSCB for extents 4-" +
                           std::to_string(f1.extent_count));
-                return false;
+                return std::nullopt;
             }
             const Format3Dscb decoded = Format3Dscb::decode(f3->second);
             extents.insert(extents.end(), decoded.extents.begin(), decoded.extents.end());
@@ -358,61 +394,77 @@ private:
             error(dataset.at, name,
                   "DS1PTRDS is set with only " + std::to_string(f1.extent_count) + " extents");
         }
-        for (std::size_t i = 0; i < extents.size(); ++i) {
-            const Extent& extent = extents[i];
-            if (i >= f1.extent_count) {
-                if (extent.used()) {
-                    error(dataset.at, name,
-                          "extent " + std::to_string(i + 1) + " is set beyond DS1NOEPV " +
-                              std::to_string(f1.extent_count));
-                }
-                continue;
-            }
-            const std::string which = "extent " + std::to_string(i + 1);
-            if (extent.type != Extent::type_data && extent.type != Extent::type_cylinder_boundary) {
-                error(dataset.at, name, which + " has type X'" + hex(extent.type) + "'");
-                usable = false;
-                continue;
-            }
-            if (extent.sequence != i) {
+        return extents;
+    }
+
+    // Extent i of a dataset: a good one adds its tracks; false when it makes the dataset
+    // unusable.
+    bool check_extent(Dataset& dataset, std::size_t i, const Extent& extent) {
+        const Format1Dscb& f1 = dataset.f1;
+        const std::string& name = f1.dsname;
+        if (i >= f1.extent_count) {
+            if (extent.used()) {
                 error(dataset.at, name,
-                      which + " has sequence number " + std::to_string(extent.sequence));
+                      "extent " + std::to_string(i + 1) + " is set beyond DS1NOEPV " +
+                          std::to_string(f1.extent_count));
             }
-            if (extent.begin_head >= heads_2314 || extent.end_head >= heads_2314 ||
-                extent.end_cylinder >= 200 || extent.first_track() > extent.last_track()) {
-                error(dataset.at, name,
-                      which + " (cyl " + std::to_string(extent.begin_cylinder) + " head " +
-                          std::to_string(extent.begin_head) + " to cyl " +
-                          std::to_string(extent.end_cylinder) + " head " +
-                          std::to_string(extent.end_head) +
-                          ") is not inside the volume's 200 cylinders");
-                usable = false;
-                continue;
-            }
-            if (extent.type == Extent::type_cylinder_boundary &&
-                (extent.begin_head != 0 || extent.end_head != heads_2314 - 1)) {
-                error(dataset.at, name, which + " is marked on a cylinder boundary but is not");
-            }
-            dataset.extents.push_back(extent);
-            for (TrackNumber t = extent.first_track(); t <= extent.last_track(); ++t) {
-                dataset.tracks.push_back(t);
-            }
+            return true;
         }
-        return usable;
+        const std::string which = "extent " + std::to_string(i + 1);
+        if (extent.type != Extent::type_data && extent.type != Extent::type_cylinder_boundary) {
+            error(dataset.at, name, which + " has type X'" + hex(extent.type) + "'");
+            return false;
+        }
+        if (extent.sequence != i) {
+            error(dataset.at, name,
+                  which + " has sequence number " + std::to_string(extent.sequence));
+        }
+        if (extent.begin_head >= heads_2314 || extent.end_head >= heads_2314 ||
+            extent.end_cylinder >= 200 || extent.first_track() > extent.last_track()) {
+            error(dataset.at, name,
+                  which + " (cyl " + std::to_string(extent.begin_cylinder) + " head " +
+                      std::to_string(extent.begin_head) + " to cyl " +
+                      std::to_string(extent.end_cylinder) + " head " +
+                      std::to_string(extent.end_head) +
+                      ") is not inside the volume's 200 cylinders");
+            return false;
+        }
+        if (extent.type == Extent::type_cylinder_boundary &&
+            (extent.begin_head != 0 || extent.end_head != heads_2314 - 1)) {
+            error(dataset.at, name, which + " is marked on a cylinder boundary but is not");
+        }
+        dataset.extents.push_back(extent);
+        for (TrackNumber t = extent.first_track(); t <= extent.last_track(); ++t) {
+            dataset.tracks.push_back(t);
+        }
+        return true;
     }
 
     void check_space() {
+        const std::vector<int> owner = track_owners();
+        if (m_dos) {
+            return;
+        }
+        const std::optional<std::vector<bool>> free = free_tracks();
+        if (free) {
+            report_space_runs(owner, *free);
+        }
+    }
+
+    std::string owner_name(int who) const {
+        return who == owner_label  ? std::string("the volume label track")
+               : who == owner_vtoc ? std::string("the VTOC")
+                                   : m_datasets[static_cast<std::size_t>(who)].f1.dsname;
+    }
+
+    // Who has each track: the label, the VTOC, a dataset (its index), or nobody.
+    std::vector<int> track_owners() {
         std::vector<int> owner(volume_tracks, owner_free);
         owner[0] = owner_label;
         for (TrackNumber t = m_f4.vtoc_extent.first_track(); t <= m_f4.vtoc_extent.last_track();
              ++t) {
             owner[t] = owner_vtoc;
         }
-        auto owner_name = [&](int who) {
-            return who == owner_label  ? std::string("the volume label track")
-                   : who == owner_vtoc ? std::string("the VTOC")
-                                       : m_datasets[static_cast<std::size_t>(who)].f1.dsname;
-        };
         for (std::size_t d = 0; d < m_datasets.size(); ++d) {
             for (TrackNumber t : m_datasets[d].tracks) {
                 if (owner[t] != owner_free) {
@@ -423,9 +475,11 @@ private:
                 }
             }
         }
-        if (m_dos) {
-            return;
-        }
+        return owner;
+    }
+
+    // The tracks the F5 chain says are free; nothing when the chain is broken.
+    std::optional<std::vector<bool>> free_tracks() {
         std::vector<bool> free(volume_tracks, false);
         Cchhr next{m_label.vtoc.cylinder, m_label.vtoc.head,
                    static_cast<std::uint8_t>(m_label.vtoc.record + 1)};
@@ -438,7 +492,7 @@ private:
                 error(next, "",
                       chain.empty() ? "the DSCB after the F4 is not the F5 DSCB"
                                     : "the F5 chain leads to a DSCB that is not an F5");
-                return;
+                return std::nullopt;
             }
             if (!std::all_of(f5->second.key.begin(), f5->second.key.begin() + 4,
                              [](auto b) { return b == 0x05; })) {
@@ -447,24 +501,7 @@ private:
             chain.push_back(next);
             const Format5Dscb decoded = Format5Dscb::decode(f5->second);
             for (const FreeExtent& extent : decoded.extents) {
-                if (!extent.used()) {
-                    continue;
-                }
-                const TrackNumber end = std::uint32_t{extent.relative_track} + extent.track_count();
-                if (extent.tracks >= heads_2314 || end > volume_tracks ||
-                    extent.track_count() == 0) {
-                    error(next, "",
-                          "free extent at track " + std::to_string(extent.relative_track) + " (" +
-                              std::to_string(extent.cylinders) + " cyl " +
-                              std::to_string(extent.tracks) + " trk) is not inside the volume");
-                    continue;
-                }
-                for (TrackNumber t = extent.relative_track; t < end; ++t) {
-                    if (free[t]) {
-                        error(place(t), "", "the track is in two F5 free extents", false);
-                    }
-                    free[t] = true;
-                }
+                mark_free(next, extent, free);
             }
             next = decoded.next;
         }
@@ -474,7 +511,32 @@ private:
                 error(at, "", "an F5 DSCB that is not on the F5 chain");
             }
         }
-        // Reported a run at a time.
+        return free;
+    }
+
+    // One free extent of the F5 at `at` marked in `free`.
+    void mark_free(const Cchhr& at, const FreeExtent& extent, std::vector<bool>& free) {
+        if (!extent.used()) {
+            return;
+        }
+        const TrackNumber end = std::uint32_t{extent.relative_track} + extent.track_count();
+        if (extent.tracks >= heads_2314 || end > volume_tracks || extent.track_count() == 0) {
+            error(at, "",
+                  "free extent at track " + std::to_string(extent.relative_track) + " (" +
+                      std::to_string(extent.cylinders) + " cyl " + std::to_string(extent.tracks) +
+                      " trk) is not inside the volume");
+            return;
+        }
+        for (TrackNumber t = extent.relative_track; t < end; ++t) {
+            if (free[t]) {
+                error(place(t), "", "the track is in two F5 free extents", false);
+            }
+            free[t] = true;
+        }
+    }
+
+    // Tracks both free and allocated, or neither, reported a run at a time.
+    void report_space_runs(const std::vector<int>& owner, const std::vector<bool>& free) {
         for (TrackNumber t = 0; t < volume_tracks;) {
             const bool both = free[t] && owner[t] != owner_free;
             const bool neither = !free[t] && owner[t] == owner_free;
@@ -619,94 +681,118 @@ private:
         check_last_used(dataset, data, false);
     }
 
+    // What reading the directory's blocks in order has found so far.
+    struct DirectoryScan {
+        bool ended = false; // the X'FF' entry seen
+        std::optional<Bytes> previous;
+        std::optional<Bytes> previous_entry;
+        std::vector<std::pair<std::string, Ttr>> members;
+    };
+
     void check_partitioned(const Dataset& dataset) {
         const std::string& name = dataset.f1.dsname;
         const Walk directory = walk(dataset, Ttr{0, 1}, "the directory");
         if (!directory.eof) {
             return;
         }
-        const Bytes ff(8, 0xFF);
-        bool ended = false;
-        std::optional<Bytes> previous;
-        std::optional<Bytes> previous_entry;
-        std::vector<std::pair<std::string, Ttr>> members;
+        DirectoryScan scan;
         for (const auto& [ttr, record] : directory.records) {
-            const Cchhr at = place(dataset.tracks[ttr.track], ttr.record);
-            if (record->key.size() != 8 || record->data.size() != 256) {
-                error(at, name, "a directory block is not KL 8, DL 256");
+            if (!check_directory_block(dataset, place(dataset.tracks[ttr.track], ttr.record),
+                                       *record, scan)) {
                 return;
-            }
-            const bool zero =
-                std::all_of(record->data.begin(), record->data.end(),
-                            [](auto b) { return b == 0; }) &&
-                std::all_of(record->key.begin(), record->key.end(), [](auto b) { return b == 0; });
-            if (ended) {
-                if (!zero) {
-                    note(at, name,
-                         "a directory block after the X'FF' entry holds entries "
-                         "(left by an interrupted STOW; never read)");
-                }
-                continue;
-            }
-            const std::size_t used = get_u16(record->data);
-            if (used < 2 || used > 256) {
-                error(at, name, "directory block count " + std::to_string(used) + " (2-256)");
-                return;
-            }
-            std::size_t offset = 2;
-            Bytes last_name;
-            while (offset < used) {
-                if (offset + 12 > used) {
-                    error(at, name, "a directory entry runs past the block's count");
-                    return;
-                }
-                const Bytes entry_name(record->data.begin() + static_cast<std::ptrdiff_t>(offset),
-                                       record->data.begin() +
-                                           static_cast<std::ptrdiff_t>(offset + 8));
-                const std::size_t size = 12 + 2u * (record->data[offset + 11] & 0x1F);
-                const Bytes entry(
-                    record->data.begin() + static_cast<std::ptrdiff_t>(offset),
-                    record->data.begin() +
-                        static_cast<std::ptrdiff_t>(std::min<std::size_t>(offset + size, 256)));
-                last_name = entry_name;
-                if (entry_name == ff) {
-                    ended = true;
-                    break;
-                }
-                if (previous && entry_name <= *previous) {
-                    if (previous_entry && entry == *previous_entry) {
-                        note(at, name,
-                             "member " + text_field(entry_name) +
-                                 " is listed twice in a row (an interrupted STOW)");
-                    } else {
-                        error(at, name,
-                              "directory entry " + text_field(entry_name) +
-                                  " is not in ascending order");
-                    }
-                } else {
-                    members.emplace_back(text_field(entry_name),
-                                         Ttr{get_u16(std::span(entry).subspan(8, 2)), entry[10]});
-                }
-                if (auto problem = member_name_problem(text_field(entry_name))) {
-                    error(at, name, *problem);
-                }
-                previous = entry_name;
-                previous_entry = entry;
-                offset += size;
-            }
-            if (record->key != last_name) {
-                error(at, name, "the directory block's key is not its last entry's name");
             }
         }
-        if (!ended) {
+        if (!scan.ended) {
             error(std::nullopt, name, "the directory has no X'FF' last entry");
             return;
         }
         check_last_used(dataset, directory, true);
+        check_members(dataset, *directory.eof, scan.members);
+    }
+
+    // One directory block; false when the directory cannot be read on.
+    bool check_directory_block(const Dataset& dataset, const Cchhr& at,
+                               const dev::CkdRecord& record, DirectoryScan& scan) {
+        const std::string& name = dataset.f1.dsname;
+        if (record.key.size() != 8 || record.data.size() != 256) {
+            error(at, name, "a directory block is not KL 8, DL 256");
+            return false;
+        }
+        const bool zero =
+            std::all_of(record.data.begin(), record.data.end(), [](auto b) { return b == 0; }) &&
+            std::all_of(record.key.begin(), record.key.end(), [](auto b) { return b == 0; });
+        if (scan.ended) {
+            if (!zero) {
+                note(at, name,
+                     "a directory block after the X'FF' entry holds entries "
+                     "(left by an interrupted STOW; never read)");
+            }
+            return true;
+        }
+        const std::size_t used = get_u16(record.data);
+        if (used < 2 || used > 256) {
+            error(at, name, "directory block count " + std::to_string(used) + " (2-256)");
+            return false;
+        }
+        const Bytes ff(8, 0xFF);
+        std::size_t offset = 2;
+        Bytes last_name;
+        while (offset < used) {
+            if (offset + 12 > used) {
+                error(at, name, "a directory entry runs past the block's count");
+                return false;
+            }
+            const Bytes entry_name(record.data.begin() + static_cast<std::ptrdiff_t>(offset),
+                                   record.data.begin() + static_cast<std::ptrdiff_t>(offset + 8));
+            const std::size_t size = 12 + 2u * (record.data[offset + 11] & 0x1F);
+            const Bytes entry(record.data.begin() + static_cast<std::ptrdiff_t>(offset),
+                              record.data.begin() + static_cast<std::ptrdiff_t>(
+                                                        std::min<std::size_t>(offset + size, 256)));
+            last_name = entry_name;
+            if (entry_name == ff) {
+                scan.ended = true;
+                break;
+            }
+            check_directory_entry(at, name, entry_name, entry, scan);
+            offset += size;
+        }
+        if (record.key != last_name) {
+            error(at, name, "the directory block's key is not its last entry's name");
+        }
+        return true;
+    }
+
+    // A member's entry: in ascending order after the one before, its name good.
+    void check_directory_entry(const Cchhr& at, const std::string& name, const Bytes& entry_name,
+                               const Bytes& entry, DirectoryScan& scan) {
+        if (scan.previous && entry_name <= *scan.previous) {
+            if (scan.previous_entry && entry == *scan.previous_entry) {
+                note(at, name,
+                     "member " + text_field(entry_name) +
+                         " is listed twice in a row (an interrupted STOW)");
+            } else {
+                error(at, name,
+                      "directory entry " + text_field(entry_name) + " is not in ascending order");
+            }
+        } else {
+            scan.members.emplace_back(text_field(entry_name),
+                                      Ttr{get_u16(std::span(entry).subspan(8, 2)), entry[10]});
+        }
+        if (auto problem = member_name_problem(text_field(entry_name))) {
+            error(at, name, *problem);
+        }
+        scan.previous = entry_name;
+        scan.previous_entry = entry;
+    }
+
+    // Each member's data, between the directory's EOF and DS1LSTAR.
+    void check_members(const Dataset& dataset, const Ttr& directory_eof,
+                       const std::vector<std::pair<std::string, Ttr>>& members) {
+        const std::string& name = dataset.f1.dsname;
         const Ttr lstar = dataset.f1.last_used;
         for (const auto& [member, ttr] : members) {
             const std::string what = "member " + member;
-            if (ttr.track >= dataset.tracks.size() || ttr > lstar || ttr <= *directory.eof) {
+            if (ttr.track >= dataset.tracks.size() || ttr > lstar || ttr <= directory_eof) {
                 error(std::nullopt, name,
                       what + " TTR " + std::to_string(ttr.track) + "/" +
                           std::to_string(ttr.record) +

@@ -437,9 +437,6 @@ void Volume::commit(std::vector<DscbWrite> writes, const std::vector<TrackRun>& 
     for (const TrackRun& run : freed) {
         mark(free, run.first, run.count, true);
     }
-    auto write_dscb = [&](const Cchhr& at, const DscbRecord& dscb) {
-        m_store.write_key_data(at.cylinder, at.head, at.record, dscb.key, dscb.data);
-    };
     // 1. The DOS bit: from here until step 4 the F5 is not valid.
     Format4Dscb f4 = format4();
     f4.vtoc_indicators |= vtoci_dos;
@@ -451,6 +448,43 @@ void Volume::commit(std::vector<DscbWrite> writes, const std::vector<TrackRun>& 
     write_dscb(m_format4_at, f4.encode());
     m_store.sync();
     // 2. The dataset's DSCBs in the order given.
+    write_dataset_dscbs(writes, vtoc);
+    m_store.sync();
+    // 3. The F5 chain; F5s no longer needed become F0.
+    const std::vector<Cchhr> f5_slots = write_format5_chain(free, vtoc);
+    std::uint16_t format0 = 0;
+    Cchhr highest{};
+    for (Slot& slot : vtoc) {
+        const bool chained = std::find(f5_slots.begin(), f5_slots.end(), slot.at) != f5_slots.end();
+        if (slot.dscb.format() == DscbFormat::f5 && !chained) {
+            slot.dscb = DscbRecord{};
+            write_dscb(slot.at, slot.dscb);
+        }
+        if (chained) {
+            continue;
+        }
+        if (slot.dscb.all_zero()) {
+            ++format0;
+        }
+        if (slot.dscb.format() == DscbFormat::f1) {
+            highest = std::max(highest, slot.at);
+        }
+    }
+    m_store.sync();
+    // 4. The F4 again: counts exact, the DOS bit clear; the F5 is valid from here on.
+    const std::uint32_t slots_in_vtoc = f4.vtoc_extent.tracks() * std::uint32_t{f4.dscbs_per_track};
+    f4.format0_count = static_cast<std::uint16_t>(format0 + (slots_in_vtoc - vtoc.size()));
+    f4.last_format1 = highest;
+    f4.vtoc_indicators &= static_cast<std::uint8_t>(~vtoci_dos);
+    write_dscb(m_format4_at, f4.encode());
+    m_store.sync();
+}
+
+void Volume::write_dscb(const Cchhr& at, const DscbRecord& dscb) {
+    m_store.write_key_data(at.cylinder, at.head, at.record, dscb.key, dscb.data);
+}
+
+void Volume::write_dataset_dscbs(const std::vector<DscbWrite>& writes, std::vector<Slot>& vtoc) {
     for (const DscbWrite& write : writes) {
         write_dscb(write.at, write.dscb);
         const auto slot =
@@ -472,9 +506,11 @@ void Volume::commit(std::vector<DscbWrite> writes, const std::vector<TrackRun>& 
             write_dscb(slot.at, slot.dscb);
         }
     }
-    m_store.sync();
-    // 3. The F5 chain: the second DSCB of the VTOC, then (more than 26 free extents) other F5s
-    //    in F0 slots; F5s no longer needed become F0.
+}
+
+std::vector<Cchhr> Volume::write_format5_chain(const std::vector<bool>& free,
+                                               const std::vector<Slot>& vtoc) {
+    // The second DSCB of the VTOC, then (more than 26 free extents) other F5s in F0 slots.
     const std::vector<TrackRun> runs = runs_of(free);
     const Cchhr first_f5{m_format4_at.cylinder, m_format4_at.head,
                          static_cast<std::uint8_t>(m_format4_at.record + 1)};
@@ -504,32 +540,7 @@ void Volume::commit(std::vector<DscbWrite> writes, const std::vector<TrackRun>& 
         f5.next = i + 1 < needed ? f5_slots[i + 1] : Cchhr{};
         write_dscb(f5_slots[i], f5.encode());
     }
-    std::uint16_t format0 = 0;
-    Cchhr highest{};
-    for (Slot& slot : vtoc) {
-        const bool chained = std::find(f5_slots.begin(), f5_slots.end(), slot.at) != f5_slots.end();
-        if (slot.dscb.format() == DscbFormat::f5 && !chained) {
-            slot.dscb = DscbRecord{};
-            write_dscb(slot.at, slot.dscb);
-        }
-        if (chained) {
-            continue;
-        }
-        if (slot.dscb.all_zero()) {
-            ++format0;
-        }
-        if (slot.dscb.format() == DscbFormat::f1) {
-            highest = std::max(highest, slot.at);
-        }
-    }
-    m_store.sync();
-    // 4. The F4 again: counts exact, the DOS bit clear; the F5 is valid from here on.
-    const std::uint32_t slots_in_vtoc = f4.vtoc_extent.tracks() * std::uint32_t{f4.dscbs_per_track};
-    f4.format0_count = static_cast<std::uint16_t>(format0 + (slots_in_vtoc - vtoc.size()));
-    f4.last_format1 = highest;
-    f4.vtoc_indicators &= static_cast<std::uint8_t>(~vtoci_dos);
-    write_dscb(m_format4_at, f4.encode());
-    m_store.sync();
+    return f5_slots;
 }
 
 Format1Dscb Volume::new_format1(std::string_view dsname, const DatasetAttributes& attributes,

@@ -139,6 +139,11 @@ private:
     // The DOS-bit protocol: see docs/volumes-2314.md "Write order".
     void commit(std::vector<DscbWrite> writes, const std::vector<TrackRun>& allocated,
                 const std::vector<TrackRun>& freed);
+    void write_dscb(const Cchhr& at, const DscbRecord& dscb);
+    // commit's step 2 (the DSCBs given, orphan F3s cleared) and step 3 (the F5s; their slots).
+    void write_dataset_dscbs(const std::vector<DscbWrite>& writes, std::vector<Slot>& vtoc);
+    std::vector<Cchhr> write_format5_chain(const std::vector<bool>& free,
+                                           const std::vector<Slot>& vtoc);
     std::vector<DscbWrite> extent_writes(const DatasetInfo& dataset, std::vector<Slot>& vtoc);
     std::vector<Extent> make_extents(const std::vector<TrackRun>& runs, std::uint8_t first_sequence,
                                      SpaceUnit unit);

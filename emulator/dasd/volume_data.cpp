@@ -185,6 +185,50 @@ std::optional<std::vector<DirBlock>> pack_directory(const std::vector<MemberInfo
     return out;
 }
 
+// A partitioned dataset's directory blocks (the records before the directory's EOF) and
+// where they are.
+struct DirectoryBlocks {
+    std::vector<Cchhr> at;
+    std::vector<DirBlock> blocks;
+};
+
+DirectoryBlocks read_directory_blocks(VolumeStore& store, const std::vector<TrackNumber>& tracks) {
+    DirectoryBlocks out;
+    for (std::uint32_t relative = 0; relative < tracks.size(); ++relative) {
+        const TrackNumber track = tracks[relative];
+        const dev::CkdTrack read = store.read_track(static_cast<std::uint16_t>(track / heads_2314),
+                                                    static_cast<std::uint16_t>(track % heads_2314));
+        bool ended = false;
+        for (std::size_t i = 1; i < read.records.size() && !ended; ++i) {
+            if (read.records[i].count.data_length == 0) {
+                ended = true;
+            } else {
+                out.at.push_back(Cchhr{read.records[i].count.cylinder, read.records[i].count.head,
+                                       read.records[i].count.record});
+                out.blocks.push_back(DirBlock{read.records[i].key, read.records[i].data});
+            }
+        }
+        if (ended) {
+            break;
+        }
+    }
+    return out;
+}
+
+// The counts of a track's records up to and with `last_record`.
+std::vector<dev::CkdCount> counts_through(VolumeStore& store, TrackNumber track,
+                                          std::uint8_t last_record) {
+    std::vector<dev::CkdCount> counts;
+    const dev::CkdTrack read = store.read_track(static_cast<std::uint16_t>(track / heads_2314),
+                                                static_cast<std::uint16_t>(track % heads_2314));
+    for (const dev::CkdRecord& record : read.records) {
+        if (record.count.record <= last_record) {
+            counts.push_back(record.count);
+        }
+    }
+    return counts;
+}
+
 } // namespace
 
 std::vector<TrackNumber> Volume::track_list(const DatasetInfo& dataset) const {
@@ -482,28 +526,9 @@ void Volume::put_member(std::string_view dsname, std::string_view member,
     std::vector<TrackNumber> tracks = track_list(dataset);
     std::vector<MemberInfo> entries = read_directory(dataset, tracks);
     check_blocks(std::string(dsname) + "(" + std::string(member) + ")", dataset.f1, blocks);
-    // The directory blocks: the records before the directory's EOF.
-    std::vector<Cchhr> dir_at;
-    std::vector<DirBlock> old_blocks;
-    for (std::uint32_t relative = 0; relative < tracks.size(); ++relative) {
-        const TrackNumber track = tracks[relative];
-        const dev::CkdTrack read =
-            m_store.read_track(static_cast<std::uint16_t>(track / heads_2314),
-                               static_cast<std::uint16_t>(track % heads_2314));
-        bool ended = false;
-        for (std::size_t i = 1; i < read.records.size() && !ended; ++i) {
-            if (read.records[i].count.data_length == 0) {
-                ended = true;
-            } else {
-                dir_at.push_back(Cchhr{read.records[i].count.cylinder, read.records[i].count.head,
-                                       read.records[i].count.record});
-                old_blocks.push_back(DirBlock{read.records[i].key, read.records[i].data});
-            }
-        }
-        if (ended) {
-            break;
-        }
-    }
+    const DirectoryBlocks directory = read_directory_blocks(m_store, tracks);
+    const std::vector<Cchhr>& dir_at = directory.at;
+    const std::vector<DirBlock>& old_blocks = directory.blocks;
     // The directory is in EBCDIC collating order (letters before digits).
     const Bytes wanted = ebcdic_field(member, 8);
     auto place = std::lower_bound(
@@ -519,18 +544,8 @@ void Volume::put_member(std::string_view dsname, std::string_view member,
     }
     // 1. The member's data after DS1LSTAR (extending first when it needs more tracks).
     const Ttr last = dataset.f1.last_used;
-    std::vector<dev::CkdCount> existing;
-    {
-        const TrackNumber track = tracks.at(last.track);
-        const dev::CkdTrack read =
-            m_store.read_track(static_cast<std::uint16_t>(track / heads_2314),
-                               static_cast<std::uint16_t>(track % heads_2314));
-        for (const dev::CkdRecord& record : read.records) {
-            if (record.count.record <= last.record) {
-                existing.push_back(record.count);
-            }
-        }
-    }
+    const std::vector<dev::CkdCount> existing =
+        counts_through(m_store, tracks.at(last.track), last.record);
     std::vector<Placed> layout;
     const Laid laid = lay_out(block_records(blocks), last.track, existing, layout);
     while (tracks.size() < laid.tracks_needed) {

@@ -16,7 +16,7 @@ constexpr std::uint32_t heads = 20;
 emu::dasd::DasdDate DatasetServices::today() const {
     // The machine's calendar: emulated days since the installation's epoch.
     return emu::dasd::date_after(emu::dasd::installation_epoch,
-                            m_installation.supervisor().now() / (86'400 * ns_per_s));
+                                 m_installation.supervisor().now() / (86'400 * ns_per_s));
 }
 
 emu::dasd::Volume& DatasetServices::dated(Mounted& mounted) {
@@ -67,15 +67,15 @@ DatasetServices::find(const std::string& dsname) {
 }
 
 emu::dasd::DatasetInfo DatasetServices::allocate(int drive, const std::string& dsname,
-                                            const emu::dasd::DatasetAttributes& attributes,
-                                            const emu::dasd::SpaceRequest& space) {
+                                                 const emu::dasd::DatasetAttributes& attributes,
+                                                 const emu::dasd::SpaceRequest& space) {
     return dated(volume_of(drive)).allocate(dsname, attributes, space);
 }
 
 emu::dasd::DatasetInfo DatasetServices::put(int drive, const std::string& dsname,
-                                       const emu::dasd::DatasetAttributes& attributes,
-                                       const emu::dasd::SpaceRequest& space,
-                                       const std::vector<emu::dasd::Bytes>& blocks) {
+                                            const emu::dasd::DatasetAttributes& attributes,
+                                            const emu::dasd::SpaceRequest& space,
+                                            const std::vector<emu::dasd::Bytes>& blocks) {
     return dated(volume_of(drive)).put_sequential(dsname, attributes, space, blocks);
 }
 
@@ -98,7 +98,8 @@ void DatasetServices::remove(const std::string& dsname) {
 DatasetHandle DatasetServices::open(const std::string& dsname) {
     auto [on, info] = find(dsname);
     const auto fixed = static_cast<std::uint8_t>(info.f1.recfm & 0xC0);
-    if (info.f1.dsorg != emu::dasd::dsorg_ps || fixed != emu::dasd::recfm_f || info.f1.blksize == 0) {
+    if (info.f1.dsorg != emu::dasd::dsorg_ps || fixed != emu::dasd::recfm_f ||
+        info.f1.blksize == 0) {
         throw InputError("dataset " + dsname +
                          ": block access is built for fixed-block (RECFM F or FB) sequential "
                          "datasets; read this one whole");
@@ -209,23 +210,9 @@ std::uint32_t DatasetServices::append_blocks(DatasetHandle handle,
                              "whole blocks of BLKSIZE " + std::to_string(open.blksize));
         }
     }
-    // Where everything goes: block n on relative track n / per_track, record n % per_track + 1
-    // (the capacity rule, as the volume code lays out a fixed-block dataset); the end-of-file
-    // record right after the last block when the capacity rule lets it share that track,
-    // otherwise at R1 of the next track.
-    const std::uint32_t last = first + static_cast<std::uint32_t>(blocks.size()) - 1;
-    const std::uint32_t last_track = last / open.per_track;
-    const std::uint32_t on_last_track = last % open.per_track + 1;
-    std::vector<dev::CkdCount> counts{dev::CkdCount{0, 0, 0, 0, 8}};
-    for (std::uint32_t r = 1; r <= on_last_track; ++r) {
-        counts.push_back(dev::CkdCount{0, 0, static_cast<std::uint8_t>(r), 0, open.blksize});
-    }
-    std::vector<dev::CkdCount> with_eof = counts;
-    with_eof.push_back(dev::CkdCount{0, 0, static_cast<std::uint8_t>(on_last_track + 1), 0, 0});
-    const bool eof_shares = dev::Capacity2314::fits(with_eof);
-    const std::uint32_t eof_track = eof_shares ? last_track : last_track + 1;
+    const AppendPlan plan = plan_append(open, first, blocks.size());
     // Secondary extents first (each a complete VTOC change of its own).
-    while (open.tracks.size() <= eof_track) {
+    while (open.tracks.size() <= plan.eof_track) {
         const emu::dasd::DatasetInfo extended = dated(*open.on).extend(open.dsname);
         for (Open& other : m_open) {
             if (other.dsname == open.dsname) {
@@ -233,6 +220,34 @@ std::uint32_t DatasetServices::append_blocks(DatasetHandle handle,
             }
         }
     }
+    write_appended(open, plan, blocks);
+    set_appended_end(open, plan);
+    return first;
+}
+
+DatasetServices::AppendPlan DatasetServices::plan_append(const Open& open, std::uint32_t first,
+                                                         std::size_t count) const {
+    // Block n on relative track n / per_track, record n % per_track + 1 (the capacity rule, as
+    // the volume code lays out a fixed-block dataset); the end-of-file record right after the
+    // last block when the capacity rule lets it share that track, otherwise at R1 of the next
+    // track.
+    AppendPlan plan;
+    plan.first = first;
+    plan.last = first + static_cast<std::uint32_t>(count) - 1;
+    plan.last_track = plan.last / open.per_track;
+    plan.on_last_track = plan.last % open.per_track + 1;
+    std::vector<dev::CkdCount> counts{dev::CkdCount{0, 0, 0, 0, 8}};
+    for (std::uint32_t r = 1; r <= plan.on_last_track; ++r) {
+        counts.push_back(dev::CkdCount{0, 0, static_cast<std::uint8_t>(r), 0, open.blksize});
+    }
+    counts.push_back(dev::CkdCount{0, 0, static_cast<std::uint8_t>(plan.on_last_track + 1), 0, 0});
+    plan.eof_shares = dev::Capacity2314::fits(counts);
+    plan.eof_track = plan.eof_shares ? plan.last_track : plan.last_track + 1;
+    return plan;
+}
+
+void DatasetServices::write_appended(const Open& open, const AppendPlan& plan,
+                                     const std::vector<emu::dasd::Bytes>& blocks) {
     emu::dasd::VolumeStore& store = *open.on->store;
     auto write_track = [&](std::uint32_t relative, std::uint8_t from_record,
                            std::vector<dev::CkdRecord> records) {
@@ -243,49 +258,51 @@ std::uint32_t DatasetServices::append_blocks(DatasetHandle handle,
     // 1. The new end-of-file record where it is beyond the last block's track; where it shares
     //    that track, a spare one at R1 of the next track (if the extents have one), so that a
     //    kill between the block and its EOF still leaves the chain ended within the extents.
-    if (eof_track < open.tracks.size() &&
-        (eof_track != last_track || eof_track + 1 < open.tracks.size())) {
-        const std::uint32_t spare = eof_shares ? last_track + 1 : eof_track;
+    if (plan.eof_track < open.tracks.size() &&
+        (plan.eof_track != plan.last_track || plan.eof_track + 1 < open.tracks.size())) {
+        const std::uint32_t spare = plan.eof_shares ? plan.last_track + 1 : plan.eof_track;
         write_track(spare, 1, {record_at(open.tracks.at(spare), 1, {})});
     }
     // 2. The data tracks, the last first: the first track touched holds the old EOF, so the new
     //    blocks become part of the dataset's chain only when it is rewritten.
-    const std::uint32_t first_track = first / open.per_track;
-    for (std::uint32_t relative = last_track + 1; relative-- > first_track;) {
-        const std::uint32_t from_block = std::max(first, relative * open.per_track);
-        const std::uint32_t to_block = std::min(last, (relative + 1) * open.per_track - 1);
+    const std::uint32_t first_track = plan.first / open.per_track;
+    for (std::uint32_t relative = plan.last_track + 1; relative-- > first_track;) {
+        const std::uint32_t from_block = std::max(plan.first, relative * open.per_track);
+        const std::uint32_t to_block = std::min(plan.last, (relative + 1) * open.per_track - 1);
         const auto from_record = static_cast<std::uint8_t>(from_block % open.per_track + 1);
         std::vector<dev::CkdRecord> records;
         for (std::uint32_t b = from_block; b <= to_block; ++b) {
             records.push_back(record_at(open.tracks.at(relative),
                                         static_cast<std::uint8_t>(b % open.per_track + 1),
-                                        blocks[b - first]));
+                                        blocks[b - plan.first]));
         }
-        if (relative == last_track && eof_shares) {
+        if (relative == plan.last_track && plan.eof_shares) {
             records.push_back(record_at(open.tracks.at(relative),
-                                        static_cast<std::uint8_t>(on_last_track + 1), {}));
+                                        static_cast<std::uint8_t>(plan.on_last_track + 1), {}));
         }
         write_track(relative, from_record, std::move(records));
     }
     store.sync();
+}
+
+void DatasetServices::set_appended_end(Open& open, const AppendPlan& plan) {
     // 3. DS1LSTAR (the last block) and DS1TRBAL (the track left after it, by the capacity rule).
     std::uint32_t used = 0;
-    for (std::uint32_t r = 1; r <= on_last_track; ++r) {
+    for (std::uint32_t r = 1; r <= plan.on_last_track; ++r) {
         used += dev::Capacity2314::non_last_bytes(0, open.blksize);
     }
     const auto balance = static_cast<std::uint16_t>(
         used >= dev::Capacity2314::track_bytes ? 0 : dev::Capacity2314::track_bytes - used);
-    const emu::dasd::Ttr lstar{static_cast<std::uint16_t>(last_track),
-                          static_cast<std::uint8_t>(on_last_track)};
+    const emu::dasd::Ttr lstar{static_cast<std::uint16_t>(plan.last_track),
+                               static_cast<std::uint8_t>(plan.on_last_track)};
     open.on->volume->set_end_of_data(open.info.dscb, open.dsname, lstar, balance);
     for (Open& other : m_open) {
         if (other.dsname == open.dsname) {
-            other.blocks = last + 1;
+            other.blocks = plan.last + 1;
             other.info.f1.last_used = lstar;
             other.info.f1.track_balance = balance;
         }
     }
-    return first;
 }
 
 IoResult DatasetServices::read_into(DatasetHandle handle, std::uint32_t first, std::uint32_t bytes,

@@ -35,12 +35,13 @@ public:
 
     // A new dataset on the volume of drive n; see emu::dasd::Volume::allocate.
     emu::dasd::DatasetInfo allocate(int drive, const std::string& dsname,
-                               const emu::dasd::DatasetAttributes& attributes,
-                               const emu::dasd::SpaceRequest& space);
+                                    const emu::dasd::DatasetAttributes& attributes,
+                                    const emu::dasd::SpaceRequest& space);
     // A whole sequential dataset at once (all or nothing); see emu::dasd::Volume::put_sequential.
     emu::dasd::DatasetInfo put(int drive, const std::string& dsname,
-                          const emu::dasd::DatasetAttributes& attributes,
-                          const emu::dasd::SpaceRequest& space, const std::vector<emu::dasd::Bytes>& blocks);
+                               const emu::dasd::DatasetAttributes& attributes,
+                               const emu::dasd::SpaceRequest& space,
+                               const std::vector<emu::dasd::Bytes>& blocks);
     std::vector<emu::dasd::Bytes> read_all(const std::string& dsname);
     emu::dasd::DatasetInfo extend(const std::string& dsname, std::uint32_t tracks = 0);
     // Refused (InputError) while the dataset is open.
@@ -105,6 +106,20 @@ private:
                              const emu::dasd::Bytes& data) const;
     std::tuple<std::uint16_t, std::uint16_t, std::uint8_t> where(const Open& open,
                                                                  std::uint32_t block) const;
+    // append_blocks in its steps: where the blocks and the end-of-file record go, the tracks
+    // written, DS1LSTAR and DS1TRBAL.
+    struct AppendPlan {
+        std::uint32_t first = 0; // the first and last block appended
+        std::uint32_t last = 0;
+        std::uint32_t last_track = 0;    // relative track of the last block
+        std::uint32_t on_last_track = 0; // blocks on it
+        bool eof_shares = false;         // the end-of-file record fits after them
+        std::uint32_t eof_track = 0;
+    };
+    AppendPlan plan_append(const Open& open, std::uint32_t first, std::size_t count) const;
+    void write_appended(const Open& open, const AppendPlan& plan,
+                        const std::vector<emu::dasd::Bytes>& blocks);
+    void set_appended_end(Open& open, const AppendPlan& plan);
 
     Installation& m_installation;
     std::vector<std::unique_ptr<Mounted>> m_mounted;

@@ -61,64 +61,13 @@ std::string ms(Ticks ns) {
     return ms_text(ns) + " ms";
 }
 
-} // namespace
-
-std::string ListJobReport::text() const {
-    char line[160];
-    std::string out = "list job report (emulated time)\n";
-    auto add = [&](const char* name, const std::string& value) {
-        std::snprintf(line, sizeof line, "  %-36s %s\n", name, value.c_str());
-        out += line;
-    };
-    add("cards read", std::to_string(cards));
-    add("lines printed (with headings)", std::to_string(lines));
-    add("pages", std::to_string(pages));
-    add("LIST segment load (overlay)", ms(segment_load_ns));
-    add("console messages (1052)", ms(console_ns));
-    add("listing, first read to last line", ms(listing_ns));
-    if (cards > 0) {
-        add("per card, heading included", ms(listing_ns / cards));
-    }
-    add("whole job", ms(elapsed_ns));
-    add("CPU time (Model 44 cost model)",
-        ms(cpu_ns) + ", " + std::to_string(instructions) + " instructions");
-    add("I/O requests / interruptions / CCWs", std::to_string(io_requests) + " / " +
-                                                   std::to_string(interruptions) + " / " +
-                                                   std::to_string(ccws));
-    return out;
-}
-
-ListJobReport run_list_job(Installation& m, std::string_view deck_text,
-                           const std::string& deck_name) {
-    return run_list_job(m, dev::parse_deck(deck_text, deck_name), deck_name);
-}
-
-ListJobReport run_list_job(Installation& m, const std::vector<dev::CardImage>& deck,
-                           const std::string& deck_name) {
+// The cards read into two buffers in turn, each listed while the next is read; a heading on
+// each page.
+void list_cards(Installation& m, std::uint32_t base, const std::string& deck_name,
+                ListJobReport& report) {
     Supervisor& s = m.supervisor();
     CoreStorage& core = m.storage();
-    ListJobReport report;
-    const Ticks job_start = s.now();
-    const Ticks cpu_start = s.cpu().total_ns();
-    const std::uint64_t instructions_start = s.cpu().instructions();
-    const auto counters_start = s.counters();
-    const std::uint64_t ccws_start = m.channel(0).counters().ccws_executed;
-    const std::uint64_t lines_start = m.printer().lines_printed();
-
-    OverlaySupervisor& overlays = m.overlays();
-    const auto declared = overlays.find("LIST");
-    const SegmentId segment = declared ? *declared : overlays.declare("LIST", segment_bytes);
-    report.segment_load_ns = overlays.enter(segment);
-    const std::uint32_t base = overlays.overlay_origin();
-
-    Ticks before = s.now();
-    s.write_console("M44 LIST JOB STARTED: " + deck_name + ", " + std::to_string(deck.size()) +
-                    " CARDS");
-    report.console_ns += s.now() - before;
-
     const DeviceAddresses& a = m.config().addresses;
-    m.reader().load_cards(deck);
-    const Ticks listing_start = s.now();
 
     auto new_page = [&] {
         ++report.pages;
@@ -164,6 +113,65 @@ ListJobReport run_list_job(Installation& m, const std::vector<dev::CardImage>& d
             new_page(); // channel 12 passed: the form is full
         }
     }
+}
+
+} // namespace
+
+std::string ListJobReport::text() const {
+    char line[160];
+    std::string out = "list job report (emulated time)\n";
+    auto add = [&](const char* name, const std::string& value) {
+        std::snprintf(line, sizeof line, "  %-36s %s\n", name, value.c_str());
+        out += line;
+    };
+    add("cards read", std::to_string(cards));
+    add("lines printed (with headings)", std::to_string(lines));
+    add("pages", std::to_string(pages));
+    add("LIST segment load (overlay)", ms(segment_load_ns));
+    add("console messages (1052)", ms(console_ns));
+    add("listing, first read to last line", ms(listing_ns));
+    if (cards > 0) {
+        add("per card, heading included", ms(listing_ns / cards));
+    }
+    add("whole job", ms(elapsed_ns));
+    add("CPU time (Model 44 cost model)",
+        ms(cpu_ns) + ", " + std::to_string(instructions) + " instructions");
+    add("I/O requests / interruptions / CCWs", std::to_string(io_requests) + " / " +
+                                                   std::to_string(interruptions) + " / " +
+                                                   std::to_string(ccws));
+    return out;
+}
+
+ListJobReport run_list_job(Installation& m, std::string_view deck_text,
+                           const std::string& deck_name) {
+    return run_list_job(m, dev::parse_deck(deck_text, deck_name), deck_name);
+}
+
+ListJobReport run_list_job(Installation& m, const std::vector<dev::CardImage>& deck,
+                           const std::string& deck_name) {
+    Supervisor& s = m.supervisor();
+    ListJobReport report;
+    const Ticks job_start = s.now();
+    const Ticks cpu_start = s.cpu().total_ns();
+    const std::uint64_t instructions_start = s.cpu().instructions();
+    const auto counters_start = s.counters();
+    const std::uint64_t ccws_start = m.channel(0).counters().ccws_executed;
+    const std::uint64_t lines_start = m.printer().lines_printed();
+
+    OverlaySupervisor& overlays = m.overlays();
+    const auto declared = overlays.find("LIST");
+    const SegmentId segment = declared ? *declared : overlays.declare("LIST", segment_bytes);
+    report.segment_load_ns = overlays.enter(segment);
+    const std::uint32_t base = overlays.overlay_origin();
+
+    Ticks before = s.now();
+    s.write_console("M44 LIST JOB STARTED: " + deck_name + ", " + std::to_string(deck.size()) +
+                    " CARDS");
+    report.console_ns += s.now() - before;
+
+    m.reader().load_cards(deck);
+    const Ticks listing_start = s.now();
+    list_cards(m, base, deck_name, report);
     report.listing_ns = s.now() - listing_start;
 
     before = s.now();
