@@ -396,17 +396,7 @@ void ArrayArea::grow(ArrayHandle handle, std::uint32_t new_bytes,
         if (largest_free_after_compaction(old_block) < need) {
             throw CoreFullError(key_text(key), new_bytes, largest_free_after_compaction(0));
         }
-        std::uint32_t work = 0;
-        for (std::uint32_t id = 1; id < m_keys.size() && work == 0; ++id) {
-            const Key& k = m_keys[id];
-            if (k.live && k.kind == ArrayKind::work_area && k.a == c6_name("*WORK", true)) {
-                const std::uint32_t block = find_block(k);
-                if (m_storage.load_u32(block) >=
-                    block_header_bytes + old_capacity + block_header_bytes) {
-                    work = id;
-                }
-            }
-        }
+        const std::uint32_t work = work_area_for(old_capacity);
         if (work == 0) {
             if (m_spill == nullptr) {
                 throw ArrayError("array area full: " + key_text(key) + " (" +
@@ -429,6 +419,26 @@ void ArrayArea::grow(ArrayHandle handle, std::uint32_t new_bytes,
         source = work_block + block_header_bytes;
         old_block = 0;
     }
+    fill_grown(new_block, source, old_block, key, plan);
+    restore_continuation_links(links);
+    update_core_map();
+}
+
+std::uint32_t ArrayArea::work_area_for(std::uint32_t capacity) const {
+    for (std::uint32_t id = 1; id < m_keys.size(); ++id) {
+        const Key& k = m_keys[id];
+        if (k.live && k.kind == ArrayKind::work_area && k.a == c6_name("*WORK", true)) {
+            const std::uint32_t block = find_block(k);
+            if (m_storage.load_u32(block) >= block_header_bytes + capacity + block_header_bytes) {
+                return id;
+            }
+        }
+    }
+    return 0;
+}
+
+void ArrayArea::fill_grown(std::uint32_t new_block, std::uint32_t source, std::uint32_t old_block,
+                           const Key& key, std::span<const CopySegment> plan) {
     const std::uint32_t new_length = m_storage.load_u32(new_block);
     const std::uint32_t to = new_block + block_header_bytes;
     const std::uint32_t from = source + block_header_bytes;
@@ -444,8 +454,6 @@ void ArrayArea::grow(ArrayHandle handle, std::uint32_t new_bytes,
     }
     write_header(new_block, new_length, key, flags, width);
     coalesce();
-    restore_continuation_links(links);
-    update_core_map();
 }
 
 // Step 3 on the pack: the block goes to ANIM.WORK and is read back (a write check: the pack has

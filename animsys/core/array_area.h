@@ -243,6 +243,11 @@ private:
     void spill_and_regrow(std::uint32_t old_block, std::uint32_t old_capacity, std::uint32_t need,
                           const Key& temp, const Key& key, std::span<const CopySegment> plan,
                           const std::vector<ContinuationLink>& links);
+    // grow's steps: a *WORK work area that holds a copy of `capacity` bytes (its id, or 0);
+    // the new block filled from `source` by the plan, the old one (if any) freed.
+    std::uint32_t work_area_for(std::uint32_t capacity) const;
+    void fill_grown(std::uint32_t new_block, std::uint32_t source, std::uint32_t old_block,
+                    const Key& key, std::span<const CopySegment> plan);
     void clear_bytes(std::uint32_t address, std::uint32_t bytes);
     void update_core_map();
     BlockInfo info_at(std::uint32_t block) const;
