@@ -82,6 +82,92 @@ void print_report(const dev::Regeneration& r, std::uint64_t number, bool strokes
     }
 }
 
+// The image written to the buffer at 200 by Set Buffer Address, Write Buffer, Start
+// Regeneration; false when the channel program did not start. Runs to its interruption.
+bool write_buffer(CoreStorage& storage, EventLoop& loop, Channel& channel,
+                  const std::string& image) {
+    for (std::size_t i = 0; i < image.size(); ++i) {
+        storage.store_u8(static_cast<std::uint32_t>(image_at + i),
+                         static_cast<std::uint8_t>(image[i]));
+    }
+    storage.store_u16(address_at, 0x0000);
+    const auto count = static_cast<std::uint16_t>(image.size());
+    storage.store_u64(
+        ccw_at,
+        Ccw{.command = 0x07, .data_address = address_at, .flags = Ccw::chain_command, .count = 2}
+            .encode());
+    storage.store_u64(
+        ccw_at + 8,
+        Ccw{.command = 0x01, .data_address = image_at, .flags = Ccw::chain_command, .count = count}
+            .encode());
+    storage.store_u64(
+        ccw_at + 16,
+        Ccw{.command = 0x27, .data_address = address_at, .flags = 0, .count = 2}.encode());
+    storage.store_u32(caw_location, Caw{.key = 0, .ccw_address = ccw_at}.encode());
+    const DeviceAddress unit{0x200};
+    if (channel.start_io(unit) != ConditionCode::cc0) {
+        return false;
+    }
+    while (!channel.interruption_pending() && loop.run_next()) {
+    }
+    return true;
+}
+
+// Run until the regenerations are in, or regeneration stops, or 10 s of emulated time.
+void print_regenerations(dev::Display2250& display, EventLoop& loop, Channel& channel,
+                         std::uint64_t wanted, bool strokes) {
+    const Ticks limit = loop.now() + 10 * ns_per_s;
+    std::uint64_t printed = 0;
+    while (printed < wanted && loop.now() < limit) {
+        if (display.regenerations() > printed) {
+            ++printed;
+            print_report(display.last_regeneration(), printed, strokes);
+            continue;
+        }
+        if (!display.regenerating() || !loop.run_next()) {
+            break;
+        }
+    }
+    if (channel.interruption_pending()) {
+        const Interruption i = channel.accept_interruption();
+        std::cout << "interruption from 200: " << describe(i.csw.unit) << "; sense";
+        const auto& sense = display.sense_bytes();
+        for (const std::uint8_t b : sense) {
+            std::cout << ' ' << emu::hex(b, 2);
+        }
+        std::cout << "\n";
+    }
+    if (printed == 0) {
+        std::cout << "no regeneration finished\n";
+    }
+}
+
+// The face as an image (--png) and in the window (--window).
+int show_face(dev::Display2250& display, EventLoop& loop, Channel& channel, const Options& options,
+              std::optional<std::uint64_t> frames) {
+    if (const auto png = options.value("--png")) {
+        const std::string error = write_face_image(display, *png);
+        if (!error.empty()) {
+            std::cerr << "m44 display: " << error << "\n";
+            return exit_failure;
+        }
+        std::cout << "face written to " << *png << "\n";
+    }
+    if (options.flag("--window")) {
+        std::optional<Overlay> overlay;
+        if (const auto path = options.value("--overlay")) {
+            overlay = read_overlay(*path);
+            display.insert_overlay(overlay->code);
+        }
+        const std::string error = run_display_window(display, loop, channel, overlay, frames);
+        if (!error.empty()) {
+            std::cerr << "m44 display: " << error << "\n";
+            return exit_failure;
+        }
+    }
+    return exit_ok;
+}
+
 } // namespace
 
 int display_command(Args args) {
@@ -137,30 +223,9 @@ int display_command(Args args) {
     Channel channel(2, ChannelKind::high_speed_multiplexor, storage, loop);
     dev::Display2250 display(config);
     channel.attach(0x00, display);
-    for (std::size_t i = 0; i < image.size(); ++i) {
-        storage.store_u8(static_cast<std::uint32_t>(image_at + i),
-                         static_cast<std::uint8_t>(image[i]));
-    }
-    storage.store_u16(address_at, 0x0000);
-    const auto count = static_cast<std::uint16_t>(image.size());
-    storage.store_u64(
-        ccw_at,
-        Ccw{.command = 0x07, .data_address = address_at, .flags = Ccw::chain_command, .count = 2}
-            .encode());
-    storage.store_u64(
-        ccw_at + 8,
-        Ccw{.command = 0x01, .data_address = image_at, .flags = Ccw::chain_command, .count = count}
-            .encode());
-    storage.store_u64(
-        ccw_at + 16,
-        Ccw{.command = 0x27, .data_address = address_at, .flags = 0, .count = 2}.encode());
-    storage.store_u32(caw_location, Caw{.key = 0, .ccw_address = ccw_at}.encode());
-    const DeviceAddress unit{0x200};
-    if (channel.start_io(unit) != ConditionCode::cc0) {
+    if (!write_buffer(storage, loop, channel, image)) {
         std::cerr << "m44 display: the 2250 did not start the channel program\n";
         return exit_failure;
-    }
-    while (!channel.interruption_pending() && loop.run_next()) {
     }
     const Interruption loaded = channel.accept_interruption();
     std::cout << path << ": " << image.size() << " bytes written to the 2250-1 buffer ("
@@ -170,53 +235,8 @@ int display_command(Args args) {
         std::cout << ", " << describe(loaded.csw.channel);
     }
     std::cout << "\n";
-
-    // Run until the regenerations are in, or regeneration stops, or 10 s of emulated time.
-    const Ticks limit = loop.now() + 10 * ns_per_s;
-    std::uint64_t printed = 0;
-    while (printed < wanted && loop.now() < limit) {
-        if (display.regenerations() > printed) {
-            ++printed;
-            print_report(display.last_regeneration(), printed, options.flag("--strokes"));
-            continue;
-        }
-        if (!display.regenerating() || !loop.run_next()) {
-            break;
-        }
-    }
-    if (channel.interruption_pending()) {
-        const Interruption i = channel.accept_interruption();
-        std::cout << "interruption from 200: " << describe(i.csw.unit) << "; sense";
-        const auto& sense = display.sense_bytes();
-        for (const std::uint8_t b : sense) {
-            std::cout << ' ' << emu::hex(b, 2);
-        }
-        std::cout << "\n";
-    }
-    if (printed == 0) {
-        std::cout << "no regeneration finished\n";
-    }
-    if (const auto png = options.value("--png")) {
-        const std::string error = write_face_image(display, *png);
-        if (!error.empty()) {
-            std::cerr << "m44 display: " << error << "\n";
-            return exit_failure;
-        }
-        std::cout << "face written to " << *png << "\n";
-    }
-    if (options.flag("--window")) {
-        std::optional<Overlay> overlay;
-        if (const auto path = options.value("--overlay")) {
-            overlay = read_overlay(*path);
-            display.insert_overlay(overlay->code);
-        }
-        const std::string error = run_display_window(display, loop, channel, overlay, frames);
-        if (!error.empty()) {
-            std::cerr << "m44 display: " << error << "\n";
-            return exit_failure;
-        }
-    }
-    return exit_ok;
+    print_regenerations(display, loop, channel, wanted, options.flag("--strokes"));
+    return show_face(display, loop, channel, options, frames);
 }
 
 } // namespace emu::cli

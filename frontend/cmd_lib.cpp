@@ -587,6 +587,50 @@ std::string stream_place(std::uint32_t addr, std::uint32_t len, LibraryId librar
 }
 
 // The 32-byte row of section 11, field by field.
+// What bytes 24-31 of an index row hold, by index.
+std::string specific_text(IndexId index, const IndexRow& row) {
+    const std::uint32_t codes = anim::get_f(std::span(row.specific).subspan(4, 4));
+    std::string meaning;
+    switch (index) {
+    case IndexId::upic:
+    case IndexId::spic:
+        if (row.kind == 0x02) {
+            meaning = "NF " + std::to_string(spec_h(row, 0));
+        } else if (index == IndexId::upic) {
+            meaning = "NU " + std::to_string(spec_h(row, 0)) + ", HU " +
+                      std::to_string(spec_h(row, 2)) + ", NA " + std::to_string(spec_h(row, 4)) +
+                      ", HA " + std::to_string(spec_h(row, 6));
+        } else {
+            meaning = "NU " + std::to_string(spec_h(row, 0)) + ", UPIC NODES " +
+                      std::to_string(spec_h(row, 2)) + ", NA " + std::to_string(spec_h(row, 4));
+        }
+        break;
+    case IndexId::seq:
+        meaning = "FRAMES " + std::to_string(spec_h(row, 0));
+        break;
+    case IndexId::angt:
+        meaning =
+            "NU " + std::to_string(spec_h(row, 0)) + ", NKU " + std::to_string(spec_h(row, 2));
+        break;
+    case IndexId::cc:
+        meaning =
+            std::string(row.kind <= 2 ? "POINTS " : "VALUES ") + std::to_string(spec_h(row, 0));
+        break;
+    case IndexId::scn:
+        meaning = "ACTIVITY ROWS " + std::to_string(spec_h(row, 0)) + ", CAMERA ROWS " +
+                  std::to_string(spec_h(row, 2)) + ", CODES " + codes_text(codes);
+        break;
+    case IndexId::flm:
+        meaning = "SCENES " + std::to_string(spec_h(row, 0)) + ", FRAMES " +
+                  std::to_string(spec_h(row, 2)) + ", CODES " + codes_text(codes);
+        break;
+    case IndexId::seqfs:
+        meaning = "NF " + std::to_string(spec_h(row, 0));
+        break;
+    }
+    return meaning;
+}
+
 void print_row(anim::Libraries& libraries, IndexId index, const IndexRow& row, std::ostream& out) {
     const bool frame_set = (index == IndexId::upic || index == IndexId::spic) && row.kind == 0x02;
     out << anim::index_dsname(index) << " ROW " << row.row << ": "
@@ -632,47 +676,8 @@ void print_row(anim::Libraries& libraries, IndexId index, const IndexRow& row, s
     } else {
         out << "  LEN       " << row.len << (index == IndexId::seq ? " ROW(S)" : " BYTES") << "\n";
     }
-    const std::string hex = emu::hex(row.specific);
-    const std::uint32_t codes = anim::get_f(std::span(row.specific).subspan(4, 4));
-    std::string meaning;
-    switch (index) {
-    case IndexId::upic:
-    case IndexId::spic:
-        if (row.kind == 0x02) {
-            meaning = "NF " + std::to_string(spec_h(row, 0));
-        } else if (index == IndexId::upic) {
-            meaning = "NU " + std::to_string(spec_h(row, 0)) + ", HU " +
-                      std::to_string(spec_h(row, 2)) + ", NA " + std::to_string(spec_h(row, 4)) +
-                      ", HA " + std::to_string(spec_h(row, 6));
-        } else {
-            meaning = "NU " + std::to_string(spec_h(row, 0)) + ", UPIC NODES " +
-                      std::to_string(spec_h(row, 2)) + ", NA " + std::to_string(spec_h(row, 4));
-        }
-        break;
-    case IndexId::seq:
-        meaning = "FRAMES " + std::to_string(spec_h(row, 0));
-        break;
-    case IndexId::angt:
-        meaning =
-            "NU " + std::to_string(spec_h(row, 0)) + ", NKU " + std::to_string(spec_h(row, 2));
-        break;
-    case IndexId::cc:
-        meaning =
-            std::string(row.kind <= 2 ? "POINTS " : "VALUES ") + std::to_string(spec_h(row, 0));
-        break;
-    case IndexId::scn:
-        meaning = "ACTIVITY ROWS " + std::to_string(spec_h(row, 0)) + ", CAMERA ROWS " +
-                  std::to_string(spec_h(row, 2)) + ", CODES " + codes_text(codes);
-        break;
-    case IndexId::flm:
-        meaning = "SCENES " + std::to_string(spec_h(row, 0)) + ", FRAMES " +
-                  std::to_string(spec_h(row, 2)) + ", CODES " + codes_text(codes);
-        break;
-    case IndexId::seqfs:
-        meaning = "NF " + std::to_string(spec_h(row, 0));
-        break;
-    }
-    out << "  BYTES 24-31 X'" << hex << "' " << meaning << "\n";
+    out << "  BYTES 24-31 X'" << emu::hex(row.specific) << "' " << specific_text(index, row)
+        << "\n";
 }
 
 int dump(const std::vector<std::string>& words) {

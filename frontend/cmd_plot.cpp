@@ -8,7 +8,6 @@
 #include "frontend/film/film_writer.h"
 
 #include <charconv>
-#include <iomanip>
 #include <iostream>
 
 namespace emu::cli {
@@ -30,6 +29,52 @@ std::optional<int> parse_int(std::string_view text) {
 
 std::string ms(Ticks ns) {
     return emu::ms_text(ns) + " ms";
+}
+
+// The plot tape through the off-line controller onto film, and what it took.
+int run_plot(const std::string& tape, const dev::Plotter835Config& config,
+             front::FilmWriterOptions film) {
+    dev::PlotController controller(tape, config);
+    film.expected_frames = controller.count_frames();
+    front::FilmWriter writer(film);
+    bool more = true;
+    while (more) {
+        more = controller.step();
+        for (const auto& frame : controller.take_frames()) {
+            writer.write(frame);
+        }
+    }
+    const front::FilmSummary summary = writer.finish();
+    const dev::PlotEngine& engine = controller.engine();
+    std::cout << "plot tape     " << tape << "\n"
+              << "835           raster " << config.raster << " x " << config.raster << ", lens "
+              << dev::lens_name(config.lens) << ", " << (film.fine * config.raster)
+              << " image pixels across\n"
+              << "blocks read   " << controller.blocks_read() << "\n"
+              << "records       " << engine.records_executed() << "\n"
+              << "frames        " << summary.frames;
+    if (summary.partial_frames > 0) {
+        std::cout << " (" << summary.partial_frames << " partial)";
+    }
+    std::cout << " in " << film.folder.string() << "\n"
+              << "tape time     " << ms(controller.tape_ns()) << "\n"
+              << "plotting time " << ms(engine.plotting_ns()) << "\n"
+              << "whole run     " << ms(controller.elapsed_ns()) << " (emulated)\n";
+    if (summary.contact_sheet) {
+        std::cout << "contact sheet " << summary.contact_sheet->string() << "\n";
+    }
+    if (summary.mp4) {
+        std::cout << "film          " << summary.mp4->string() << "\n";
+    }
+    for (const auto& note : summary.notes) {
+        std::cout << "note: " << note << "\n";
+    }
+    if (controller.error()) {
+        std::cerr << "m44 plot: " << *controller.error() << "; the " << summary.frames
+                  << " frames exposed are kept in " << film.folder.string() << "\n";
+        return exit_failure;
+    }
+    return exit_ok;
 }
 
 } // namespace
@@ -78,47 +123,7 @@ int plot_command(Args args) {
         film.fine = *n;
     }
 
-    dev::PlotController controller(options.words()[0], config);
-    film.expected_frames = controller.count_frames();
-    front::FilmWriter writer(film);
-    bool more = true;
-    while (more) {
-        more = controller.step();
-        for (const auto& frame : controller.take_frames()) {
-            writer.write(frame);
-        }
-    }
-    const front::FilmSummary summary = writer.finish();
-    const dev::PlotEngine& engine = controller.engine();
-    std::cout << "plot tape     " << options.words()[0] << "\n"
-              << "835           raster " << config.raster << " x " << config.raster << ", lens "
-              << dev::lens_name(config.lens) << ", " << (film.fine * config.raster)
-              << " image pixels across\n"
-              << "blocks read   " << controller.blocks_read() << "\n"
-              << "records       " << engine.records_executed() << "\n"
-              << "frames        " << summary.frames;
-    if (summary.partial_frames > 0) {
-        std::cout << " (" << summary.partial_frames << " partial)";
-    }
-    std::cout << " in " << film.folder.string() << "\n"
-              << "tape time     " << ms(controller.tape_ns()) << "\n"
-              << "plotting time " << ms(engine.plotting_ns()) << "\n"
-              << "whole run     " << ms(controller.elapsed_ns()) << " (emulated)\n";
-    if (summary.contact_sheet) {
-        std::cout << "contact sheet " << summary.contact_sheet->string() << "\n";
-    }
-    if (summary.mp4) {
-        std::cout << "film          " << summary.mp4->string() << "\n";
-    }
-    for (const auto& note : summary.notes) {
-        std::cout << "note: " << note << "\n";
-    }
-    if (controller.error()) {
-        std::cerr << "m44 plot: " << *controller.error() << "; the " << summary.frames
-                  << " frames exposed are kept in " << film.folder.string() << "\n";
-        return exit_failure;
-    }
-    return exit_ok;
+    return run_plot(options.words()[0], config, film);
 }
 
 } // namespace emu::cli

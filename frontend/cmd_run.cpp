@@ -107,6 +107,67 @@ void write_core_map(const std::filesystem::path& path, const anim::CoreSnapshot&
     }
 }
 
+// The job's own folders start empty, so that no picture of an earlier run is left among them;
+// a fresh pack every run (the same inputs, the same bytes). Returns the pack's path.
+std::filesystem::path fresh_output(const std::filesystem::path& out) {
+    std::filesystem::remove_all(out / "faces");
+    std::filesystem::remove_all(out / "film");
+    std::filesystem::create_directories(out / "faces");
+    const std::filesystem::path pack_path = out / "anim01.2314";
+    std::filesystem::remove(pack_path);
+    // The operator's utility: a new volume ANIM01, as m44 pack init writes it.
+    dev::CkdImage image = dev::CkdImage::create(pack_path);
+    emu::dasd::ImageVolumeStore store(image);
+    emu::dasd::Volume::init(store, "ANIM01", "M44");
+    image.sync();
+    return pack_path;
+}
+
+// The film the 835 exposed.
+front::FilmSummary write_film(Installation& installation, const std::filesystem::path& folder) {
+    front::FilmWriterOptions film_options;
+    film_options.folder = folder;
+    film_options.contact_sheet = true;
+    film_options.progress = nullptr;
+    front::FilmWriter film(film_options);
+    for (const dev::FilmFrame& frame : installation.plotter().take_frames()) {
+        film.write(frame);
+    }
+    return film.finish();
+}
+
+std::string formatted_line(Ticks format_ns) {
+    return "LIBRARIES FORMATTED ON ANIM01 IN " + emu::ms_significant_text(format_ns) +
+           " MS (EMULATED)\n\n";
+}
+
+// The core maps, the 1403's paper and the report.
+void write_results(const std::filesystem::path& out, const anim::MotionJobReport& report,
+                   const std::string& paper, Ticks format_ns) {
+    write_core_map(out / "core_map_busiest.png", report.busiest);
+    write_core_map(out / "core_map_end.png", report.at_end);
+    write_text(out / "listing.txt", paper);
+    write_text(out / "report.txt", formatted_line(format_ns) + report.text() + "\nCORE " +
+                                       report.busiest.when + ":\n" + report.busiest.text);
+}
+
+void print_summary(const std::filesystem::path& out, const anim::MotionJobReport& report,
+                   Ticks format_ns, int faces, const front::FilmSummary& film_summary,
+                   const std::filesystem::path& pack_path) {
+    std::cout << "\n"
+              << formatted_line(format_ns) << report.text()
+              << "\nreport (with the core map): " << (out / "report.txt").string()
+              << "\n1403 printer output: " << (out / "listing.txt").string()
+              << "\n2250 faces: " << faces << " images in " << (out / "faces").string()
+              << "\n835 film: " << film_summary.frames << " frames in " << (out / "film").string();
+    if (film_summary.contact_sheet) {
+        std::cout << ", contact sheet " << film_summary.contact_sheet->string();
+    }
+    std::cout << "\ncore maps: " << (out / "core_map_busiest.png").string() << ", "
+              << (out / "core_map_end.png").string() << "\nthe pack: " << pack_path.string()
+              << " (m44 lib ls " << pack_path.string() << ")\n";
+}
+
 } // namespace
 
 int run_command(Args args) {
@@ -147,19 +208,7 @@ int run_command(Args args) {
     }
 
     const std::filesystem::path out = options.value("--out").value_or("m44-out");
-    // The job's own folders start empty, so that no picture of an earlier run is left among them.
-    std::filesystem::remove_all(out / "faces");
-    std::filesystem::remove_all(out / "film");
-    std::filesystem::create_directories(out / "faces");
-    const std::filesystem::path pack_path = out / "anim01.2314";
-    std::filesystem::remove(pack_path); // a fresh pack every run: the same inputs, the same bytes
-    {
-        // The operator's utility: a new volume ANIM01, as m44 pack init writes it.
-        dev::CkdImage image = dev::CkdImage::create(pack_path);
-        emu::dasd::ImageVolumeStore store(image);
-        emu::dasd::Volume::init(store, "ANIM01", "M44");
-        image.sync();
-    }
+    const std::filesystem::path pack_path = fresh_output(out);
 
     std::ostringstream paper;
     HostBindings host{
@@ -191,39 +240,9 @@ int run_command(Args args) {
     installation.printer().flush();
     installation.disk(0).pack()->sync();
 
-    // The film the 835 exposed.
-    front::FilmWriterOptions film_options;
-    film_options.folder = out / "film";
-    film_options.contact_sheet = true;
-    film_options.progress = nullptr;
-    front::FilmWriter film(film_options);
-    for (const dev::FilmFrame& frame : installation.plotter().take_frames()) {
-        film.write(frame);
-    }
-    const front::FilmSummary film_summary = film.finish();
-
-    write_core_map(out / "core_map_busiest.png", report.busiest);
-    write_core_map(out / "core_map_end.png", report.at_end);
-    write_text(out / "listing.txt", paper.str());
-    std::ostringstream text;
-    text << "LIBRARIES FORMATTED ON ANIM01 IN " << emu::ms_significant_text(format_ns)
-         << " MS (EMULATED)\n\n"
-         << report.text() << "\nCORE " << report.busiest.when << ":\n"
-         << report.busiest.text;
-    write_text(out / "report.txt", text.str());
-
-    std::cout << "\nLIBRARIES FORMATTED ON ANIM01 IN " << emu::ms_significant_text(format_ns)
-              << " MS (EMULATED)\n\n"
-              << report.text() << "\nreport (with the core map): " << (out / "report.txt").string()
-              << "\n1403 printer output: " << (out / "listing.txt").string()
-              << "\n2250 faces: " << faces.count() << " images in " << (out / "faces").string()
-              << "\n835 film: " << film_summary.frames << " frames in " << (out / "film").string();
-    if (film_summary.contact_sheet) {
-        std::cout << ", contact sheet " << film_summary.contact_sheet->string();
-    }
-    std::cout << "\ncore maps: " << (out / "core_map_busiest.png").string() << ", "
-              << (out / "core_map_end.png").string() << "\nthe pack: " << pack_path.string()
-              << " (m44 lib ls " << pack_path.string() << ")\n";
+    const front::FilmSummary film_summary = write_film(installation, out / "film");
+    write_results(out, report, paper.str(), format_ns);
+    print_summary(out, report, format_ns, faces.count(), film_summary, pack_path);
     return report.load.load ? exit_ok : exit_failure;
 }
 
