@@ -5,12 +5,13 @@
 
 #include "devices/display_2250/display_2250.h"
 #include "emulator/channel/channel.h"
+#include "emulator/core/hex_text.h"
 #include "emulator/core/host_file.h"
+#include "emulator/core/time_text.h"
 #include "emulator/storage/core_storage.h"
 #include "frontend/cmd_display_view.h"
 
 #include <charconv>
-#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -24,15 +25,12 @@ constexpr std::uint32_t image_at = 0x1000;
 constexpr std::uint32_t storage_bytes = 65'536;
 
 std::string microseconds(emu::Ticks ns) {
-    std::ostringstream out;
-    out << ns / 1'000 << '.' << std::setw(3) << std::setfill('0') << ns % 1'000 << " us";
-    return out.str();
+    return emu::us_text(ns) + " us";
 }
 
 std::string hertz(std::uint32_t millihertz) {
     std::ostringstream out;
-    out << millihertz / 1'000 << '.' << std::setw(3) << std::setfill('0') << millihertz % 1'000
-        << " Hz";
+    out << emu::decimal_text(millihertz, 3, 3) << " Hz";
     return out.str();
 }
 
@@ -64,9 +62,9 @@ const char* end_text(dev::RegenerationEnd why) {
 void print_report(const dev::Regeneration& r, std::uint64_t number, bool strokes) {
     const dev::RegenerationReport& p = r.report;
     std::cout << "regeneration " << number << " at " << microseconds(r.started_ns) << "\n"
-              << "  bytes executed    " << p.bytes_executed << " (from X'" << std::hex
-              << std::uppercase << std::setw(4) << std::setfill('0') << p.start_address << "' to X'"
-              << std::setw(4) << p.end_address << std::dec << "')\n"
+              << "  bytes executed    " << p.bytes_executed << " (from "
+              << emu::hex_constant(p.start_address, 4) << " to "
+              << emu::hex_constant(p.end_address, 4) << ")\n"
               << "  orders            " << p.orders_executed << "\n"
               << "  strokes           " << p.strokes << " (" << p.characters << " characters)\n"
               << "  regeneration time " << microseconds(p.regeneration_ns) << "\n"
@@ -79,10 +77,95 @@ void print_report(const dev::Regeneration& r, std::uint64_t number, bool strokes
     }
     for (const dev::Stroke& s : r.strokes) {
         std::cout << "    (" << s.x0 << "," << s.y0 << ")-(" << s.x1 << "," << s.y1 << ") at "
-                  << microseconds(s.at_ns) << " order X'" << std::hex << std::uppercase
-                  << std::setw(4) << std::setfill('0') << s.buffer_address << std::dec << "'"
+                  << microseconds(s.at_ns) << " order " << emu::hex_constant(s.buffer_address, 4)
                   << (s.detectable ? " detectable" : "") << "\n";
     }
+}
+
+// The image written to the buffer at 200 by Set Buffer Address, Write Buffer, Start
+// Regeneration; false when the channel program did not start. Runs to its interruption.
+bool write_buffer(emu::CoreStorage& storage, emu::EventLoop& loop, emu::Channel& channel,
+                  const std::string& image) {
+    for (std::size_t i = 0; i < image.size(); ++i) {
+        storage.store_u8(static_cast<std::uint32_t>(image_at + i),
+                         static_cast<std::uint8_t>(image[i]));
+    }
+    storage.store_u16(address_at, 0x0000);
+    const auto count = static_cast<std::uint16_t>(image.size());
+    storage.store_u64(
+        ccw_at,
+        emu::Ccw{.command = 0x07, .data_address = address_at, .flags = emu::Ccw::chain_command, .count = 2}
+            .encode());
+    storage.store_u64(
+        ccw_at + 8,
+        emu::Ccw{.command = 0x01, .data_address = image_at, .flags = emu::Ccw::chain_command, .count = count}
+            .encode());
+    storage.store_u64(
+        ccw_at + 16,
+        emu::Ccw{.command = 0x27, .data_address = address_at, .flags = 0, .count = 2}.encode());
+    storage.store_u32(emu::caw_location, emu::Caw{.key = 0, .ccw_address = ccw_at}.encode());
+    const emu::DeviceAddress unit{0x200};
+    if (channel.start_io(unit) != emu::ConditionCode::cc0) {
+        return false;
+    }
+    while (!channel.interruption_pending() && loop.run_next()) {
+    }
+    return true;
+}
+
+// Run until the regenerations are in, or regeneration stops, or 10 s of emulated time.
+void print_regenerations(dev::Display2250& display, emu::EventLoop& loop, emu::Channel& channel,
+                         std::uint64_t wanted, bool strokes) {
+    const emu::Ticks limit = loop.now() + 10 * emu::ns_per_s;
+    std::uint64_t printed = 0;
+    while (printed < wanted && loop.now() < limit) {
+        if (display.regenerations() > printed) {
+            ++printed;
+            print_report(display.last_regeneration(), printed, strokes);
+            continue;
+        }
+        if (!display.regenerating() || !loop.run_next()) {
+            break;
+        }
+    }
+    if (channel.interruption_pending()) {
+        const emu::Interruption i = channel.accept_interruption();
+        std::cout << "interruption from 200: " << emu::describe(i.csw.unit) << "; sense";
+        const auto& sense = display.sense_bytes();
+        for (const std::uint8_t b : sense) {
+            std::cout << ' ' << emu::hex(b, 2);
+        }
+        std::cout << "\n";
+    }
+    if (printed == 0) {
+        std::cout << "no regeneration finished\n";
+    }
+}
+
+// The face as an image (--png) and in the window (--window).
+int show_face(dev::Display2250& display, emu::EventLoop& loop, emu::Channel& channel, const Options& options,
+              std::optional<std::uint64_t> frames) {
+    if (const auto png = options.value("--png")) {
+        const std::string error = write_face_image(display, *png);
+        if (!error.empty()) {
+            std::cerr << "m44 display: " << error << "\n";
+            return exit_failure;
+        }
+        std::cout << "face written to " << *png << "\n";
+    }
+    if (options.flag("--window")) {
+        std::optional<Overlay> overlay;
+        if (const auto path = options.value("--overlay")) {
+            overlay = read_overlay(*path);
+            display.insert_overlay(overlay->code);
+        }
+        const std::string error = run_display_window(display, loop, channel, overlay, frames);
+        if (!error.empty()) {
+            std::cerr << "m44 display: " << error << "\n";
+            return exit_failure;
+        }
+    }
+    return exit_ok;
 }
 
 int display(Args args) {
@@ -126,32 +209,9 @@ int display(Args args) {
     emu::Channel channel(2, emu::ChannelKind::high_speed_multiplexor, storage, loop);
     dev::Display2250 display(config);
     channel.attach(0x00, display);
-    for (std::size_t i = 0; i < image.size(); ++i) {
-        storage.store_u8(static_cast<std::uint32_t>(image_at + i),
-                         static_cast<std::uint8_t>(image[i]));
-    }
-    storage.store_u16(address_at, 0x0000);
-    const auto count = static_cast<std::uint16_t>(image.size());
-    storage.store_u64(ccw_at, emu::Ccw{.command = 0x07,
-                                       .data_address = address_at,
-                                       .flags = emu::Ccw::chain_command,
-                                       .count = 2}
-                                  .encode());
-    storage.store_u64(ccw_at + 8, emu::Ccw{.command = 0x01,
-                                           .data_address = image_at,
-                                           .flags = emu::Ccw::chain_command,
-                                           .count = count}
-                                      .encode());
-    storage.store_u64(
-        ccw_at + 16,
-        emu::Ccw{.command = 0x27, .data_address = address_at, .flags = 0, .count = 2}.encode());
-    storage.store_u32(emu::caw_location, emu::Caw{.key = 0, .ccw_address = ccw_at}.encode());
-    const emu::DeviceAddress unit{0x200};
-    if (channel.start_io(unit) != emu::ConditionCode::cc0) {
+    if (!write_buffer(storage, loop, channel, image)) {
         std::cerr << "m44 display: the 2250 did not start the channel program\n";
         return exit_failure;
-    }
-    while (!channel.interruption_pending() && loop.run_next()) {
     }
     const emu::Interruption loaded = channel.accept_interruption();
     std::cout << path << ": " << image.size() << " bytes written to the 2250-1 buffer ("
@@ -161,54 +221,8 @@ int display(Args args) {
         std::cout << ", " << emu::describe(loaded.csw.channel);
     }
     std::cout << "\n";
-
-    // Run until the regenerations are in, or regeneration stops, or 10 s of emulated time.
-    const emu::Ticks limit = loop.now() + 10 * emu::ns_per_s;
-    std::uint64_t printed = 0;
-    while (printed < wanted && loop.now() < limit) {
-        if (display.regenerations() > printed) {
-            ++printed;
-            print_report(display.last_regeneration(), printed, options.flag("--strokes"));
-            continue;
-        }
-        if (!display.regenerating() || !loop.run_next()) {
-            break;
-        }
-    }
-    if (channel.interruption_pending()) {
-        const emu::Interruption i = channel.accept_interruption();
-        std::cout << "interruption from 200: " << emu::describe(i.csw.unit) << "; sense";
-        const auto& sense = display.sense_bytes();
-        for (const std::uint8_t b : sense) {
-            std::cout << ' ' << std::hex << std::uppercase << std::setw(2) << std::setfill('0')
-                      << static_cast<unsigned>(b) << std::dec;
-        }
-        std::cout << "\n";
-    }
-    if (printed == 0) {
-        std::cout << "no regeneration finished\n";
-    }
-    if (const auto png = options.value("--png")) {
-        const std::string error = write_face_image(display, *png);
-        if (!error.empty()) {
-            std::cerr << "m44 display: " << error << "\n";
-            return exit_failure;
-        }
-        std::cout << "face written to " << *png << "\n";
-    }
-    if (options.flag("--window")) {
-        std::optional<Overlay> overlay;
-        if (const auto path = options.value("--overlay")) {
-            overlay = read_overlay(*path);
-            display.insert_overlay(overlay->code);
-        }
-        const std::string error = run_display_window(display, loop, channel, overlay, frames);
-        if (!error.empty()) {
-            std::cerr << "m44 display: " << error << "\n";
-            return exit_failure;
-        }
-    }
-    return exit_ok;
+    print_regenerations(display, loop, channel, wanted, options.flag("--strokes"));
+    return show_face(display, loop, channel, options, frames);
 }
 
 constexpr Command command_line{

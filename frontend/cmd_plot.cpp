@@ -4,10 +4,10 @@
 #include "frontend/cmd_plot.h"
 
 #include "devices/plotter_835/plot_controller.h"
+#include "emulator/core/time_text.h"
 #include "frontend/film/film_writer.h"
 
 #include <charconv>
-#include <iomanip>
 #include <iostream>
 
 namespace front::cli {
@@ -24,9 +24,53 @@ std::optional<int> parse_int(std::string_view text) {
 }
 
 std::string ms(emu::Ticks ns) {
-    std::ostringstream out;
-    out << std::fixed << std::setprecision(3) << static_cast<double>(ns) / emu::ns_per_ms << " ms";
-    return out.str();
+    return emu::ms_text(ns) + " ms";
+}
+
+// The plot tape through the off-line controller onto film, and what it took.
+int run_plot(const std::string& tape, const dev::Plotter835Config& config,
+             front::FilmWriterOptions film) {
+    dev::PlotController controller(tape, config);
+    film.expected_frames = controller.count_frames();
+    front::FilmWriter writer(film);
+    bool more = true;
+    while (more) {
+        more = controller.step();
+        for (const auto& frame : controller.take_frames()) {
+            writer.write(frame);
+        }
+    }
+    const front::FilmSummary summary = writer.finish();
+    const dev::PlotEngine& engine = controller.engine();
+    std::cout << "plot tape     " << tape << "\n"
+              << "835           raster " << config.raster << " x " << config.raster << ", lens "
+              << dev::lens_name(config.lens) << ", " << (film.fine * config.raster)
+              << " image pixels across\n"
+              << "blocks read   " << controller.blocks_read() << "\n"
+              << "records       " << engine.records_executed() << "\n"
+              << "frames        " << summary.frames;
+    if (summary.partial_frames > 0) {
+        std::cout << " (" << summary.partial_frames << " partial)";
+    }
+    std::cout << " in " << film.folder.string() << "\n"
+              << "tape time     " << ms(controller.tape_ns()) << "\n"
+              << "plotting time " << ms(engine.plotting_ns()) << "\n"
+              << "whole run     " << ms(controller.elapsed_ns()) << " (emulated)\n";
+    if (summary.contact_sheet) {
+        std::cout << "contact sheet " << summary.contact_sheet->string() << "\n";
+    }
+    if (summary.mp4) {
+        std::cout << "film          " << summary.mp4->string() << "\n";
+    }
+    for (const auto& note : summary.notes) {
+        std::cout << "note: " << note << "\n";
+    }
+    if (controller.error()) {
+        std::cerr << "m44 plot: " << *controller.error() << "; the " << summary.frames
+                  << " frames exposed are kept in " << film.folder.string() << "\n";
+        return exit_failure;
+    }
+    return exit_ok;
 }
 
 int plot(Args args) {
@@ -63,47 +107,7 @@ int plot(Args args) {
         film.fine = *n;
     }
 
-    dev::PlotController controller(options.words()[0], config);
-    film.expected_frames = controller.count_frames();
-    front::FilmWriter writer(film);
-    bool more = true;
-    while (more) {
-        more = controller.step();
-        for (const auto& frame : controller.take_frames()) {
-            writer.write(frame);
-        }
-    }
-    const front::FilmSummary summary = writer.finish();
-    const dev::PlotEngine& engine = controller.engine();
-    std::cout << "plot tape     " << options.words()[0] << "\n"
-              << "835           raster " << config.raster << " x " << config.raster << ", lens "
-              << dev::lens_name(config.lens) << ", " << (film.fine * config.raster)
-              << " image pixels across\n"
-              << "blocks read   " << controller.blocks_read() << "\n"
-              << "records       " << engine.records_executed() << "\n"
-              << "frames        " << summary.frames;
-    if (summary.partial_frames > 0) {
-        std::cout << " (" << summary.partial_frames << " partial)";
-    }
-    std::cout << " in " << film.folder.string() << "\n"
-              << "tape time     " << ms(controller.tape_ns()) << "\n"
-              << "plotting time " << ms(engine.plotting_ns()) << "\n"
-              << "whole run     " << ms(controller.elapsed_ns()) << " (emulated)\n";
-    if (summary.contact_sheet) {
-        std::cout << "contact sheet " << summary.contact_sheet->string() << "\n";
-    }
-    if (summary.mp4) {
-        std::cout << "film          " << summary.mp4->string() << "\n";
-    }
-    for (const auto& note : summary.notes) {
-        std::cout << "note: " << note << "\n";
-    }
-    if (controller.error()) {
-        std::cerr << "m44 plot: " << *controller.error() << "; the " << summary.frames
-                  << " frames exposed are kept in " << film.folder.string() << "\n";
-        return exit_failure;
-    }
-    return exit_ok;
+    return run_plot(options.words()[0], config, film);
 }
 
 constexpr Command command_line{

@@ -18,7 +18,9 @@ m44_gtest(unit_tests unit
   unit/cost_model_test.cpp
   unit/core_storage_test.cpp
   unit/scheduler_test.cpp
-  unit/state_archive_test.cpp)
+  unit/state_archive_test.cpp
+  unit/time_text_test.cpp
+  unit/hex_text_test.cpp)
 target_link_libraries(unit_tests PRIVATE m44_hfp m44_text m44_cpu m44_channel)
 
 m44_gtest(channel_tests channel
@@ -53,7 +55,7 @@ add_test(NAME architecture.layers_check_names_a_breach
                  -DLAYERS=${CMAKE_CURRENT_SOURCE_DIR}/data/layers/layers.txt
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layers_check.cmake)
 set_tests_properties(architecture.layers_check_names_a_breach PROPERTIES LABELS architecture
-  PASS_REGULAR_EXPRESSION "1 include\\(s\\) break.*low/c.cpp:3: #include \"high/b.h\": low may not include high")
+  PASS_REGULAR_EXPRESSION "1 include\\(s\\) break.*low/c.cpp:2: #include \"high/b.h\": low may not include high")
 
 # The command line, as a person runs it.
 # m44_cli_test(NAME ARGS words... EXIT n [STDOUT text] [STDERR text] [USAGE SUB]): m44 answers
