@@ -92,14 +92,16 @@ bool write_buffer(emu::CoreStorage& storage, emu::EventLoop& loop, emu::Channel&
     }
     storage.store_u16(address_at, 0x0000);
     const auto count = static_cast<std::uint16_t>(image.size());
-    storage.store_u64(
-        ccw_at,
-        emu::Ccw{.command = 0x07, .data_address = address_at, .flags = emu::Ccw::chain_command, .count = 2}
-            .encode());
-    storage.store_u64(
-        ccw_at + 8,
-        emu::Ccw{.command = 0x01, .data_address = image_at, .flags = emu::Ccw::chain_command, .count = count}
-            .encode());
+    storage.store_u64(ccw_at, emu::Ccw{.command = 0x07,
+                                       .data_address = address_at,
+                                       .flags = emu::Ccw::chain_command,
+                                       .count = 2}
+                                  .encode());
+    storage.store_u64(ccw_at + 8, emu::Ccw{.command = 0x01,
+                                           .data_address = image_at,
+                                           .flags = emu::Ccw::chain_command,
+                                           .count = count}
+                                      .encode());
     storage.store_u64(
         ccw_at + 16,
         emu::Ccw{.command = 0x27, .data_address = address_at, .flags = 0, .count = 2}.encode());
@@ -143,8 +145,8 @@ void print_regenerations(dev::Display2250& display, emu::EventLoop& loop, emu::C
 }
 
 // The face as an image (--png) and in the window (--window).
-int show_face(dev::Display2250& display, emu::EventLoop& loop, emu::Channel& channel, const Options& options,
-              std::optional<std::uint64_t> frames) {
+int show_face(dev::Display2250& display, emu::EventLoop& loop, emu::Channel& channel,
+              const Options& options, std::optional<std::uint64_t> frames) {
     if (const auto png = options.value("--png")) {
         const std::string error = write_face_image(display, *png);
         if (!error.empty()) {

@@ -124,7 +124,8 @@ std::filesystem::path fresh_output(const std::filesystem::path& out) {
 }
 
 // The film the 835 exposed.
-front::FilmSummary write_film(emu::Installation& installation, const std::filesystem::path& folder) {
+front::FilmSummary write_film(emu::Installation& installation,
+                              const std::filesystem::path& folder) {
     front::FilmWriterOptions film_options;
     film_options.folder = folder;
     film_options.contact_sheet = true;

@@ -6,9 +6,9 @@
 #include "frontend/cmd_tape.h"
 
 #include "devices/tape_2400/aws_tape.h"
-#include "emulator/tape_labels/tape_labels.h"
 #include "emulator/core/error.h"
 #include "emulator/core/host_file.h"
+#include "emulator/tape_labels/tape_labels.h"
 
 #include <charconv>
 #include <chrono>

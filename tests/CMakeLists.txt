@@ -1,46 +1,56 @@
-# Tests: one GoogleTest binary per folder, each case registered with CTest; benchmarks are built
-# (Google Benchmark) and run once as a smoke test, their figures recorded in docs/performance.md.
+# Tests: one GoogleTest binary a layer, each case registered with CTest (cmake/m44.cmake's
+# m44_test); the command line run as a person runs it; the layer and requirement-map checks;
+# the benchmarks built (Google Benchmark) and run once as a smoke test.
 find_package(GTest CONFIG REQUIRED)
 find_package(benchmark CONFIG REQUIRED)
 include(GoogleTest)
-# Tests include from the top of the tree like the sources do.
-include_directories(${PROJECT_SOURCE_DIR})
 
-function(m44_gtest name label)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE GTest::gtest_main)
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 120)
+# The test binaries, one a layer: every *_test.cpp under tests/<layer>/ (the tree mirrors the
+# source: tests/emulator/channel tests emulator/channel, ...). The tests that draw pictures
+# (OpenImageIO, whose loading costs each test process about half a second) are kept in one
+# binary, frontend_tests, with the plotting library's film tests.
+set(M44_TEST_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+function(m44_tests_under out)
+  set(found "")
+  foreach(folder IN LISTS ARGN)
+    file(GLOB_RECURSE files CONFIGURE_DEPENDS "${M44_TEST_ROOT}/${folder}/*_test.cpp")
+    list(APPEND found ${files})
+  endforeach()
+  set(${out} ${found} PARENT_SCOPE)
 endfunction()
 
-m44_gtest(unit_tests unit
-  unit/hfp_test.cpp
-  unit/ebcdic_test.cpp
-  unit/cost_model_test.cpp
-  unit/core_storage_test.cpp
-  unit/scheduler_test.cpp
-  unit/state_archive_test.cpp
-  unit/time_text_test.cpp
-  unit/hex_text_test.cpp)
-target_link_libraries(unit_tests PRIVATE m44_hfp m44_text m44_cpu m44_channel)
+m44_tests_under(emulator_sources emulator)
+list(FILTER emulator_sources EXCLUDE REGEX "/emulator/plotting/")
+m44_test(emulator_tests LABEL emulator SOURCES ${emulator_sources}
+  DEPENDS m44_jobs m44_tapes m44_datasets m44_tape_labels m44_graphics m44_hfp m44_cli)
 
-m44_gtest(channel_tests channel
-  channel/ccw_chain_test.cpp
-  channel/io_instructions_test.cpp)
-target_link_libraries(channel_tests PRIVATE m44_channel)
+m44_tests_under(device_sources devices)
+m44_test(device_tests LABEL devices SOURCES ${device_sources}
+  DEPENDS m44_devices m44_disk_2314 m44_tape_2400 m44_display_2250 m44_plotter_835 m44_cli)
 
-m44_gtest(device_tests devices
-  devices/card_reader_2540_test.cpp
-  devices/printer_1403_test.cpp
-  devices/console_1052_test.cpp)
-target_link_libraries(device_tests PRIVATE m44_devices)
+m44_tests_under(animsys_sources animsys)
+m44_test(animsys_tests LABEL animsys SOURCES ${animsys_sources}
+  DEPENDS m44_animsys m44_jobs m44_tapes)
 
-m44_gtest(system_tests system
-  system/supervisor_test.cpp
-  system/overlay_test.cpp
-  system/installation_test.cpp
-  system/list_job_test.cpp
-  system/supervisor_waits_test.cpp)
-target_link_libraries(system_tests PRIVATE m44_jobs m44_tapes)
+m44_tests_under(frontend_sources frontend/raster frontend/image frontend/lib emulator/plotting)
+file(GLOB frontend_top CONFIGURE_DEPENDS "${M44_TEST_ROOT}/frontend/*_test.cpp")
+list(FILTER frontend_sources EXCLUDE REGEX "/window_test.cpp$")
+m44_test(frontend_tests LABEL frontend SOURCES ${frontend_sources} ${frontend_top}
+  DEPENDS m44_cli_lib m44_cli_plot m44_plotting m44_film m44_machine m44_jobs)
+
+# The live window against the headless raster: a program of its own (it opens a GLFW window).
+m44_program(window_test SOURCES frontend/window/window_test.cpp DEPENDS m44_window)
+add_test(NAME window.matches_headless COMMAND window_test)
+set_tests_properties(window.matches_headless PROPERTIES LABELS window)
+
+# Where the tests find the source tree (the shipped deck, the docs, test data).
+foreach(binary emulator_tests device_tests animsys_tests frontend_tests)
+  target_compile_definitions(${binary} PRIVATE M44_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()
+foreach(binary device_tests frontend_tests)
+  target_compile_definitions(${binary} PRIVATE
+    M44_PLOT_TEST_DATA="${M44_TEST_ROOT}/devices/plotter_835/data")
+endforeach()
 
 # The layers (cmake/layers.txt, docs/architecture.md): every #include within its layer; and the
 # check itself catches a breach, naming the file, the line and the include.
@@ -66,16 +76,16 @@ function(m44_cli_test name)
   add_test(NAME cli.${name}
     COMMAND ${CMAKE_COMMAND} -DM44=$<TARGET_FILE:m44> "-DARGS=${T_ARGS}" -DEXIT=${T_EXIT}
             "-DSTDOUT=${T_STDOUT}" "-DSTDERR=${T_STDERR}" "-DUSAGE=${T_USAGE}"
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/frontend/cli_expect.cmake)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endfunction()
 # README.md's usage block is `m44 --help`; every subcommand and verb answers --help and -h, and
-# refuses an unknown option through the one usage path (tests/cli_help.cmake).
+# refuses an unknown option through the one usage path (tests/frontend/cli_help.cmake).
 foreach(mode readme help usage)
   add_test(NAME cli.help_${mode}
     COMMAND ${CMAKE_COMMAND} -DM44=$<TARGET_FILE:m44> -DMODE=${mode}
             -DREADME=${PROJECT_SOURCE_DIR}/README.md -DWORK=${CMAKE_CURRENT_BINARY_DIR}
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_help.cmake)
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/frontend/cli_help.cmake)
   set_tests_properties(cli.help_${mode} PROPERTIES LABELS cli)
 endforeach()
 # The usage errors, each naming what is wrong, and the exit codes of m44 --help.
@@ -106,7 +116,7 @@ set_tests_properties(cli.help PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "run.*config.*deck")
 add_test(NAME cli.main_job COMMAND m44 run --out ${CMAKE_CURRENT_BINARY_DIR}/main_job)
 set_tests_properties(cli.main_job PROPERTIES LABELS cli
-  PASS_REGULAR_EXPRESSION "RUN ONTO WOMAN.*FRAMES.*835 film: [1-9][0-9]* frames")
+  PASS_REGULAR_EXPRESSION "RUN ONTO WOMAN.*FRAMES.*2250 faces: 45 images.*835 film: 42 frames")
 # The main job live on the 2250 window (CI runs it under xvfb-run).
 add_test(NAME cli.main_job_window
          COMMAND m44 run --window --every 7 --no-film --out ${CMAKE_CURRENT_BINARY_DIR}/main_window)
@@ -118,7 +128,7 @@ set_tests_properties(cli.list_job PROPERTIES LABELS cli
 add_test(NAME cli.config_validates COMMAND m44 config)
 set_tests_properties(cli.config_validates PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "validate: the wiring is good")
-# `m44 lib` (tests/animsys/cmd_lib_test.cpp runs it on packs; these check the binary's wiring).
+# `m44 lib` (tests/frontend/cmd_lib_test.cpp runs it on packs; these check the binary's wiring).
 add_test(NAME cli.lib_in_help COMMAND m44 --help)
 set_tests_properties(cli.lib_in_help PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "m44 lib format PACK\nm44 lib ls PACK \\[LIBRARY\\]\n")
@@ -130,7 +140,7 @@ add_test(NAME cli.lib_load_flow
          COMMAND ${CMAKE_COMMAND} -DM44=$<TARGET_FILE:m44>
                  -DDECK=${PROJECT_SOURCE_DIR}/tapes/decks/manwoman.deck
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/lib_load_flow -P
-                 ${CMAKE_CURRENT_SOURCE_DIR}/lib_load_flow.cmake)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/frontend/lib_load_flow.cmake)
 set_tests_properties(cli.lib_load_flow PROPERTIES LABELS cli)
 m44_cli_test(lib_usage_error ARGS lib ls EXIT 2 STDERR "m44 lib ls: needs PACK\\n" USAGE lib)
 # A size the Model 44 cannot have is the installation's configuration error (exit 1); a SIZE
@@ -144,7 +154,7 @@ set_tests_properties(cli.deck_check_long_card PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "long_card.deck.*card 3")
 add_test(NAME tapes.demo_card_images
   COMMAND ${CMAKE_COMMAND} -DFILE=${PROJECT_BINARY_DIR}/tapes/demo.cards -DBYTES=1840
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_size.cmake)
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/frontend/check_size.cmake)
 set_tests_properties(tapes.demo_card_images PROPERTIES LABELS cli)
 # docs/requirements.md: every test and path a row names exists (the map cannot go stale).
 add_test(NAME docs.requirements_map
@@ -158,20 +168,20 @@ add_test(NAME docs.requirements_map_refuses_a_missing_test
           -DROOT=${PROJECT_SOURCE_DIR} -DCTEST=${CMAKE_CTEST_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_requirements.cmake)
 set_tests_properties(docs.requirements_map_refuses_a_missing_test PROPERTIES LABELS docs
-  PASS_REGULAR_EXPRESSION "R-Z1: `NoSuchSuite.RZ1NoSuchCase` is no test CTest knows.*R-Z2: the path animsys/no_such_folder/no_such_file does not exist.*R-Z3: `Hfp.ShortOneIs41100000` is not defined in tests/unit/ebcdic_test.cpp.*R-Z4: state")
+  PASS_REGULAR_EXPRESSION "R-Z1: `NoSuchSuite.RZ1NoSuchCase` is no test CTest knows.*R-Z2: the path animsys/no_such_folder/no_such_file does not exist.*R-Z3: `Hfp.ShortOneIs41100000` is not defined in tests/emulator/text/ebcdic_test.cpp.*R-Z4: state")
 
-find_package(benchmark CONFIG REQUIRED)
-add_executable(m44_bench bench/channel_bench.cpp bench/scheduler_bench.cpp
-  bench/list_job_bench.cpp bench/pose_bench.cpp)
-target_link_libraries(m44_bench PRIVATE m44_jobs m44_tapes m44_animsys benchmark::benchmark_main)
-add_test(NAME bench.smoke COMMAND m44_bench --benchmark_min_time=0.01)
-set_tests_properties(bench.smoke PROPERTIES LABELS bench)
+# The benchmarks (docs/performance.md records their figures), in one binary: every *_bench.cpp.
+file(GLOB_RECURSE bench_sources CONFIGURE_DEPENDS "${M44_TEST_ROOT}/*_bench.cpp")
+m44_bench(m44_bench SOURCES ${bench_sources}
+  DEPENDS m44_jobs m44_tapes m44_animsys m44_dasd m44_film m44_raster m44_disk_2314 m44_tape_2400
+          m44_display_2250)
+target_compile_definitions(m44_bench PRIVATE M44_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 function(m44_keeps_output_test name expect)
   add_test(NAME cli.${name}
     COMMAND ${CMAKE_COMMAND} -DM44=$<TARGET_FILE:m44> -DWORK=${CMAKE_CURRENT_BINARY_DIR}
             -DNAME=${name} "-DARGS=${ARGN}" "-DEXPECT=${expect}"
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/keeps_output.cmake)
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/frontend/keeps_output.cmake)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endfunction()
 set(long_card ${CMAKE_CURRENT_SOURCE_DIR}/data/long_card.deck)
@@ -185,15 +195,6 @@ m44_cli_test(repeated_option_is_refused ARGS list --storage 64K --storage 32K EX
 add_test(NAME cli.listing_file COMMAND m44 list --listing ${CMAKE_CURRENT_BINARY_DIR}/demo.listing)
 set_tests_properties(cli.listing_file PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "1403 printer output written to")
-
-add_subdirectory(raster)
-add_subdirectory(disk)
-add_subdirectory(tape)
-add_subdirectory(pack)
-add_subdirectory(datasets)
-add_subdirectory(plot)
-add_subdirectory(animsys)
-add_subdirectory(display)
 
 # The 2250 from the command line: a buffer image through a channel program, its report, its
 # face as an image, and the live window (run for a fixed number of frames under Xvfb).

@@ -135,7 +135,8 @@ PictureReport show(const MotionRun& run, PictureDisplay& display, const Picture&
                    const std::string& label) {
     PictureReport r = display.show(picture);
     if (run.sink != nullptr) {
-        run.sink->shown(ShownPicture{.label = label, .face = &run.m.display_instrument().last_regeneration()});
+        run.sink->shown(
+            ShownPicture{.label = label, .face = &run.m.display_instrument().last_regeneration()});
     }
     return r;
 }

@@ -235,9 +235,9 @@ dev::CkdTrack ChannelVolumeStore::read_track(std::uint16_t cylinder, std::uint16
     return track;
 }
 
-std::optional<emu::dasd::FoundRecord> ChannelVolumeStore::search_key(emu::dasd::TrackNumber first,
-                                                                emu::dasd::TrackNumber last,
-                                                                std::span<const std::uint8_t> key) {
+std::optional<emu::dasd::FoundRecord>
+ChannelVolumeStore::search_key(emu::dasd::TrackNumber first, emu::dasd::TrackNumber last,
+                               std::span<const std::uint8_t> key) {
     if (key.empty() || key.size() > 255) {
         throw InputError("2314 at " + m_address.text() + ": a search key has 1 to 255 bytes");
     }

@@ -22,8 +22,9 @@ public:
 
     std::uint16_t cylinders() const override;
     dev::CkdTrack read_track(std::uint16_t cylinder, std::uint16_t head) override;
-    std::optional<emu::dasd::FoundRecord> search_key(emu::dasd::TrackNumber first, emu::dasd::TrackNumber last,
-                                                std::span<const std::uint8_t> key) override;
+    std::optional<emu::dasd::FoundRecord> search_key(emu::dasd::TrackNumber first,
+                                                     emu::dasd::TrackNumber last,
+                                                     std::span<const std::uint8_t> key) override;
     void write_key_data(std::uint16_t cylinder, std::uint16_t head, std::uint8_t record,
                         std::span<const std::uint8_t> key,
                         std::span<const std::uint8_t> data) override;

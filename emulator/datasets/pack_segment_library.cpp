@@ -62,9 +62,9 @@ void PackSegmentLibrary::install(DatasetServices& services, int drive,
     }
     services.put(drive, dsname,
                  emu::dasd::DatasetAttributes{.dsorg = emu::dasd::dsorg_ps,
-                                         .recfm = emu::dasd::recfm_f,
-                                         .lrecl = block_bytes,
-                                         .blksize = block_bytes},
+                                              .recfm = emu::dasd::recfm_f,
+                                              .lrecl = block_bytes,
+                                              .blksize = block_bytes},
                  emu::dasd::SpaceRequest{}, blocks);
 }
 

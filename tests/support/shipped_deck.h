@@ -9,15 +9,14 @@
 
 #include <cstddef>
 #include <filesystem>
-#include <source_location>
 #include <vector>
 
 namespace anim::test {
 
-// The source tree, found from this file's own path (tests/support/ is two folders down).
+// The source tree: tests/CMakeLists.txt gives it to every test binary as M44_SOURCE_DIR (a
+// path from the compiler's view of this file would depend on how the build names it).
 inline std::filesystem::path source_root() {
-    const std::filesystem::path here = std::source_location::current().file_name();
-    return here.parent_path().parent_path().parent_path();
+    return std::filesystem::path(M44_SOURCE_DIR);
 }
 
 inline std::filesystem::path shipped_deck_path() {
