@@ -9,6 +9,7 @@
 #include "animsys/sequence/motion_mapping.h"
 #include "emulator/core/error.h"
 #include "emulator/dasd/image_volume_store.h"
+#include "tests/support/deck_cards.h"
 #include "tests/support/host_tools.h"
 #include "tests/support/pack_tools.h"
 #include "tests/support/shipped_deck.h"
@@ -20,21 +21,8 @@
 namespace anim::batch {
 namespace {
 
-// One card: each text placed at its column (1 first).
-std::string card(std::initializer_list<std::pair<int, std::string_view>> fields) {
-    std::string text;
-    for (const auto& [column, value] : fields) {
-        const auto at = static_cast<std::size_t>(column - 1);
-        if (text.size() < at + value.size()) {
-            text.resize(at + value.size(), ' ');
-        }
-        text.replace(at, value.size(), value);
-    }
-    return text;
-}
-std::string statement(std::string_view keyword, std::string_view operands) {
-    return card({{1, keyword}, {10, operands}});
-}
+using test::card;
+using test::statement;
 Deck deck_of(const std::vector<std::string>& lines) {
     std::string text;
     for (const std::string& line : lines) {

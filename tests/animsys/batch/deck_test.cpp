@@ -6,6 +6,7 @@
 #include "animsys/batch/deck.h"
 #include "emulator/core/error.h"
 #include "emulator/core/host_file.h"
+#include "tests/support/deck_cards.h"
 #include "tests/support/shipped_deck.h"
 
 #include <algorithm>
@@ -23,23 +24,8 @@
 namespace anim::batch {
 namespace {
 
-// One card: each text placed at its column (1 first), blanks elsewhere.
-std::string card(std::initializer_list<std::pair<int, std::string_view>> fields) {
-    std::string text;
-    for (const auto& [column, value] : fields) {
-        const auto at = static_cast<std::size_t>(column - 1);
-        if (text.size() < at + value.size()) {
-            text.resize(at + value.size(), ' ');
-        }
-        text.replace(at, value.size(), value);
-    }
-    return text;
-}
-
-// A control statement: the keyword in columns 1-8, the operands from column 10.
-std::string statement(std::string_view keyword, std::string_view operands) {
-    return card({{1, keyword}, {10, operands}});
-}
+using test::card;
+using test::statement;
 
 std::vector<Card> deck_cards(const std::vector<std::string>& lines) {
     std::string text;
