@@ -1,6 +1,6 @@
-# Tests: one GoogleTest binary a layer, each case registered with CTest (cmake/m44.cmake's
-# m44_test); the command line run as a person runs it; the layer and requirement-map checks;
-# the benchmarks built (Google Benchmark) and run once as a smoke test.
+# Tests: one GoogleTest binary a layer, each case registered with CTest (m44_test, in the
+# top-level CMakeLists.txt); the command line run as a person runs it; the layer and
+# requirement-map checks; the benchmarks built (Google Benchmark) and run once as a smoke test.
 find_package(GTest CONFIG REQUIRED)
 find_package(benchmark CONFIG REQUIRED)
 include(GoogleTest)
@@ -52,11 +52,11 @@ foreach(binary device_tests frontend_tests)
     M44_PLOT_TEST_DATA="${M44_TEST_ROOT}/devices/plotter_835/data")
 endforeach()
 
-# The layers (cmake/layers.txt, docs/architecture.md): every #include within its layer; and the
+# The layers (tests/layers.txt, docs/architecture.md): every #include within its layer; and the
 # check itself catches a breach, naming the file, the line and the include.
 add_test(NAME architecture.layers
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
-                 -DLAYERS=${PROJECT_SOURCE_DIR}/cmake/layers.txt
+                 -DLAYERS=${PROJECT_SOURCE_DIR}/tests/layers.txt
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layers_check.cmake)
 set_tests_properties(architecture.layers PROPERTIES LABELS architecture
   PASS_REGULAR_EXPRESSION "layers_check: [0-9]+ files, [0-9]+ includes, every one within its layer")

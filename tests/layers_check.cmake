@@ -1,6 +1,6 @@
 # The layer check (CTest: architecture.layers): reads every #include "..." of every C++ source
 # under ROOT and fails, naming the file, the line and the include, on one that the allow-list
-# LAYERS (cmake/layers.txt) does not permit. Also fails on a source file in no listed folder and
+# LAYERS (tests/layers.txt) does not permit. Also fails on a source file in no listed folder and
 # on an include of a file that does not exist. Run as
 #   cmake -DROOT=<tree> -DLAYERS=<allow-list> -P layers_check.cmake
 cmake_minimum_required(VERSION 3.25)

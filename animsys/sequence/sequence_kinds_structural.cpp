@@ -109,12 +109,19 @@ Built frame_ssrp(State& s, std::size_t n, const SequenceEntry& e, int k, const s
     return structural_frame(s, n, e, k, name, frame, plan_ssrp);
 }
 
-StructuralEdit plan_ssrs(State& s, const Node& node, const SequenceEntry& e, int k, Built& source,
-                         const std::string& who) {
-    StructuralEdit edit{.what = Edit::replace_branch, .grafts = true, .graft = {}};
+// SSRS and SSAS graft frame k of the sequence in slot 4 at the hinge in slot 6; they differ only
+// in whether the graft replaces the branch or is added as a son.
+StructuralEdit plan_sequence_graft(Edit what, State& s, const Node& node, const SequenceEntry& e,
+                                   int k, Built& source, const std::string& who) {
+    StructuralEdit edit{.what = what, .grafts = true, .graft = {}};
     sequence_source(s, node, k, e.name_at(4), source, edit.graft, who);
     edit.graft.hinge = e.hinge_at(6);
     return edit;
+}
+
+StructuralEdit plan_ssrs(State& s, const Node& node, const SequenceEntry& e, int k, Built& source,
+                         const std::string& who) {
+    return plan_sequence_graft(Edit::replace_branch, s, node, e, k, source, who);
 }
 
 Built frame_ssrs(State& s, std::size_t n, const SequenceEntry& e, int k, const std::string& name,
@@ -124,10 +131,7 @@ Built frame_ssrs(State& s, std::size_t n, const SequenceEntry& e, int k, const s
 
 StructuralEdit plan_ssas(State& s, const Node& node, const SequenceEntry& e, int k, Built& source,
                          const std::string& who) {
-    StructuralEdit edit{.what = Edit::add_son, .grafts = true, .graft = {}};
-    sequence_source(s, node, k, e.name_at(4), source, edit.graft, who);
-    edit.graft.hinge = e.hinge_at(6);
-    return edit;
+    return plan_sequence_graft(Edit::add_son, s, node, e, k, source, who);
 }
 
 Built frame_ssas(State& s, std::size_t n, const SequenceEntry& e, int k, const std::string& name,
