@@ -3,6 +3,7 @@
 # the 2314 packs through the dataset services (sections 11 and 12), and the batch input of
 # R-I6 (docs/batch-input.md).
 m44_library(m44_animsys SOURCES
+  core/routines.cpp
   core/array_area.cpp
   core/upic_array.cpp
   core/spic_array.cpp

@@ -9,7 +9,7 @@ add_subdirectory(film)
 
 m44_library(m44_cli
   SOURCES options.cpp dispatch.cpp cmd_list.cpp cmd_config.cpp cmd_deck.cpp cmd_tape.cpp cmd_pack.cpp
-  DEPENDS m44_jobs m44_tapes m44_tape_labels m44_dasd)
+  DEPENDS m44_jobs m44_tapes m44_tape_labels m44_dasd m44_animsys)
 
 # `m44 display` draws the face, so it is the one part of the command line that links the image
 # and window libraries (and with them OpenImageIO and GLFW).

@@ -9,7 +9,7 @@ namespace front::cli {
 namespace {
 
 int config_chart(Args args) {
-    const Options options(args, {"--storage"}, {});
+    const Options options(args, {"--storage", "--overlay"}, {});
     options.words(0, "");
     const emu::InstallationConfig config = installation_config(options);
     std::ostringstream paper;
@@ -31,7 +31,7 @@ int config_chart(Args args) {
 
 constexpr Command command_line{
     .name = "config",
-    .synopsis = "config [--storage SIZE]",
+    .synopsis = "config [--storage SIZE] [--overlay SIZE]",
     .summary = "print the installation's configuration chart and core map, and validate it",
     .run = config_chart,
     .notes = "SIZE is 32K, 64K, 128K or 256K (default 256K). It exits 1 when validate() finds\n"

@@ -148,7 +148,7 @@ public:
     PackSession(const std::string& path, bool writable)
         : m_path(path),
           m_machine(std::make_unique<emu::Installation>(
-              emu::InstallationConfig{}, emu::HostBindings{.printer_paper = &m_paper,
+              animation_installation(), emu::HostBindings{.printer_paper = &m_paper,
                                                            .console_paper = &m_typewriter,
                                                            .console_keyboard = nullptr})) {
         m_machine->disk(0).mount(dev::CkdImage::open(

@@ -350,7 +350,7 @@ void decode_frame_set(anim::ArrayArea& area, const RawItem& item, std::ostream& 
 struct ScratchCore::Machine {
     std::ostringstream paper;
     std::ostringstream typewriter;
-    emu::Installation installation{emu::InstallationConfig{},
+    emu::Installation installation{animation_installation(),
                                    emu::HostBindings{.printer_paper = &paper,
                                                      .console_paper = &typewriter,
                                                      .console_keyboard = nullptr}};

@@ -33,7 +33,7 @@ int lib_load(Args args) {
         listing = std::make_unique<emu::ReplacingFile>(*path, "listing");
     }
     emu::Installation machine(
-        emu::InstallationConfig{},
+        animation_installation(),
         emu::HostBindings{.printer_paper =
                               listing ? &listing->stream() : static_cast<std::ostream*>(&paper),
                           .console_paper = &std::cout,

@@ -170,7 +170,7 @@ void print_summary(const std::filesystem::path& out, const anim::MotionJobReport
 }
 
 int main_job(Args args) {
-    const Options options(args, {"--deck", "--out", "--every", "--storage"},
+    const Options options(args, {"--deck", "--out", "--every", "--storage", "--overlay"},
                           {"--window", "--step", "--skeletons", "--stick", "--no-film"});
     options.words(0, "");
     const emu::InstallationConfig config = installation_config(options);
@@ -241,7 +241,7 @@ int main_job(Args args) {
 constexpr Command command_line{
     .name = "run",
     .synopsis = "run [--out DIR] [--deck FILE] [--every N] [--skeletons] [--stick] [--no-film]\n"
-                "    [--window [--step]] [--storage SIZE]",
+                "    [--window [--step]] [--storage SIZE] [--overlay SIZE]",
     .summary = "the main job: the MAN and WOMAN deck (embedded) loaded through the 2540 onto a\n"
                "fresh pack, RUN mapped onto WOMAN, both shown frame by frame on the 2250 and\n"
                "filmed on the 835, the per-frame report and the core map; images in DIR (m44-out)",

@@ -84,6 +84,9 @@ private:
 
 // The installation the options describe (--storage); a UsageError when SIZE is not a size. A
 // size the Model 44 cannot have is the installation's ConfigError when it is built.
+// The installation the animation system runs on: its overlay structure link-edited in.
+emu::InstallationConfig animation_installation();
+// That, with --storage SIZE and --overlay SIZE applied where the command takes them.
 emu::InstallationConfig installation_config(const Options& options);
 
 // A whole number with nothing after it; nothing for anything else.

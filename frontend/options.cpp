@@ -1,6 +1,8 @@
 // The m44 command line's option reader; see commands.h.
 #include "frontend/commands.h"
 
+#include "animsys/core/routines.h"
+
 #include <algorithm>
 #include <charconv>
 #include <chrono>
@@ -55,14 +57,28 @@ const std::vector<std::string>& Options::words(std::size_t count, std::string_vi
     return m_words;
 }
 
-emu::InstallationConfig installation_config(const Options& options) {
+emu::InstallationConfig animation_installation() {
     emu::InstallationConfig config;
+    config.overlay_structure = anim::overlay_structure();
+    return config;
+}
+
+emu::InstallationConfig installation_config(const Options& options) {
+    emu::InstallationConfig config = animation_installation();
     if (const auto size = options.value("--storage")) {
         const auto bytes = parse_storage_size(*size);
         if (!bytes) {
             throw UsageError("--storage " + *size + ": give 32K, 64K, 128K or 256K");
         }
         config.storage_bytes = *bytes;
+    }
+    if (const auto size = options.value("--overlay")) {
+        const auto bytes = parse_storage_size(*size);
+        if (!bytes) {
+            throw UsageError("--overlay " + *size +
+                             ": give the overlay area in bytes (24576) or K (24K)");
+        }
+        config.overlay_bytes = *bytes;
     }
     return config;
 }

@@ -6,6 +6,8 @@
 // deck_loader_job.cpp.
 #include "animsys/batch/deck_loader.h"
 
+#include "animsys/core/routines.h"
+
 #include "animsys/batch/deck_sequences.h"
 #include "animsys/core/activity_table.h"
 #include "animsys/core/angle_table.h"
@@ -841,6 +843,7 @@ LoadReport Loader::run() {
 
 LoadReport load_deck(emu::SystemServices& installation, ArrayArea& area, Libraries& libraries,
                      const Deck& deck, LoadOptions options) {
+    const Entry called(area, Group::loader);
     return Loader(installation, area, libraries, deck, options).run();
 }
 

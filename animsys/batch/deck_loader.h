@@ -102,9 +102,6 @@ LoadReport load_deck(emu::SystemServices& installation, ArrayArea& area, Librari
 std::vector<Card> read_cards(emu::SystemServices& installation, std::uint32_t buffer,
                              std::uint32_t ccw);
 
-// The LOAD overlay segment's size: its code stand-in and its card, line and CCW areas.
-inline constexpr std::uint32_t load_segment_bytes = 1'024;
-
 struct LoadJobReport {
     std::uint64_t cards = 0;
     std::uint64_t lines = 0; // printed on the 1403

@@ -4,6 +4,8 @@
 // does it (IBM 2540 and 1403 component descriptions: docs/devices-unit-record.md). The
 // listing's lines (StoredItem, LoadReport) are made here too.
 #include "animsys/batch/deck_loader.h"
+
+#include "animsys/core/routines.h"
 #include "animsys/jobs/printer_listing.h"
 #include "emulator/core/error.h"
 #include "emulator/core/time_text.h"
@@ -74,11 +76,11 @@ namespace {
 
 constexpr std::uint8_t read_card = 0x02;
 
-// The LOAD segment: 768 bytes of code (the stand-in, as LIST's) and its data areas.
-constexpr std::uint32_t segment_bytes = load_segment_bytes;
-constexpr std::uint32_t card_buffer = 768;
-constexpr std::uint32_t line_buffer = 848; // 132 bytes
-constexpr std::uint32_t ccw_area = 984;    // 2 CCWs
+// The LOAD segment's data areas, after its code (animsys/core/routines.cpp): the card image,
+// the listing line (132 bytes) and two CCWs.
+constexpr std::uint32_t card_buffer = 0;
+constexpr std::uint32_t line_buffer = 80;
+constexpr std::uint32_t ccw_area = 216;
 
 // What the program does per card besides its I/O: the EBCDIC image moved to the deck buffer,
 // the CCW set-up and the loop (reconstructed instruction counts).
@@ -94,6 +96,7 @@ void check_io(const emu::IoResult& result, const char* what) {
 } // namespace
 
 std::vector<Card> read_cards(emu::SystemServices& m, std::uint32_t buffer, std::uint32_t ccw) {
+    const Entry called(m.supervisor(), Group::deck);
     emu::Supervisor& s = m.supervisor();
     emu::CoreStorage& core = m.storage();
     std::vector<Card> cards;
@@ -141,12 +144,14 @@ LoadJobReport run_load_job(emu::SystemServices& m, ArrayArea& area, Libraries& l
     const emu::Ticks job_start = s.now();
     const emu::Ticks cpu_start = s.cpu().total_ns();
     const std::uint64_t lines_start = m.printer_lines_printed();
-
     emu::OverlaySupervisor& overlays = m.overlays();
-    const auto declared = overlays.find("LOAD");
-    const emu::SegmentId segment = declared ? *declared : overlays.declare("LOAD", segment_bytes);
-    report.segment_load_ns = overlays.enter(segment);
-    const std::uint32_t base = overlays.overlay_origin();
+    const std::optional<emu::SegmentId> load_segment = overlays.find("LOAD");
+    const emu::Ticks load_ns_before = load_segment ? overlays.stats(*load_segment).load_ns : 0;
+    const Entry called(area, Group::loader);
+
+    // The call above made LOAD resident; what that took is its load time.
+    report.segment_load_ns = overlays.stats(*load_segment).load_ns - load_ns_before;
+    const std::uint32_t base = data_origin(overlays, "LOAD");
     s.write_console("M44 LOAD JOB STARTED: " + deck_name + ", " + std::to_string(deck.size()) +
                     " CARDS");
 

@@ -6,6 +6,8 @@
 // failed change leaves core as it was. Re-laying rewrites every CONT as the main row + 1.
 #include "animsys/core/activity_table.h"
 
+#include "animsys/core/routines.h"
+
 #include "emulator/core/error.h"
 #include "emulator/hfp/hfp.h"
 
@@ -358,6 +360,7 @@ std::vector<CameraInstruction> decode_cameras(std::span<const std::uint8_t> rows
 // --- the activity table ---
 
 ActivityTable ActivityTable::create(ArrayArea& area, std::string_view scene, int rows) {
+    const Entry called(area, Group::array_io);
     return {area, create_table(area, ArrayKind::activity_table,
                                {.a = std::string(scene), .b = "", .frame = 0}, rows,
                                activity_row_bytes, activity_row_bytes)};
@@ -381,6 +384,7 @@ int checked_nu(std::span<const std::uint8_t> bytes, const std::string& what, int
 
 ActivityTable ActivityTable::load(ArrayArea& area, std::string_view scene,
                                   std::span<const std::uint8_t> bytes) {
+    const Entry called(area, Group::array_io);
     const ArrayName name{.a = std::string(scene), .b = "", .frame = 0};
     const std::string what = item_what(ArrayKind::activity_table, name);
     (void)c6_field(scene, false, what, "name");
@@ -461,6 +465,7 @@ int ActivityTable::row_of(std::string_view name) const {
 // --- the camera instruction table ---
 
 CameraTable CameraTable::create(ArrayArea& area, std::string_view scene, int rows) {
+    const Entry called(area, Group::array_io);
     return {area, create_table(area, ArrayKind::camera_table,
                                {.a = std::string(scene), .b = "", .frame = 0}, rows,
                                activity_row_bytes, activity_row_bytes)};
@@ -471,6 +476,7 @@ CameraTable::CameraTable(ArrayArea& area, ArrayHandle handle)
 
 CameraTable CameraTable::load(ArrayArea& area, std::string_view scene,
                               std::span<const std::uint8_t> bytes) {
+    const Entry called(area, Group::array_io);
     const ArrayName name{.a = std::string(scene), .b = "", .frame = 0};
     const std::string what = item_what(ArrayKind::camera_table, name);
     (void)c6_field(scene, false, what, "name");

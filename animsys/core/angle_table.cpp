@@ -5,6 +5,8 @@
 // larger array (R-U4) moves each row to its new offset.
 #include "animsys/core/angle_table.h"
 
+#include "animsys/core/routines.h"
+
 #include "emulator/core/error.h"
 #include "emulator/hfp/hfp.h"
 
@@ -47,6 +49,7 @@ AngleRowKind angle_row_kind(std::string_view name) {
 }
 
 AngleTable AngleTable::create(ArrayArea& area, std::string_view name, int rows, int keys) {
+    const Entry called(area, Group::array_io);
     const std::string what = "angle table " + std::string(name);
     if (rows < 1 || rows > max_count) {
         throw ArrayError(what + ": NA " + std::to_string(rows) + " is not 1 to 32767 rows");
@@ -75,6 +78,7 @@ AngleTable::AngleTable(ArrayArea& area, ArrayHandle handle) : m_area(&area), m_h
 
 AngleTable AngleTable::load(ArrayArea& area, std::string_view name,
                             std::span<const std::uint8_t> bytes) {
+    const Entry called(area, Group::array_io);
     const std::string what = "angle table " + std::string(name);
     (void)c6_field(name, false, what, "name");
     if (bytes.size() < 8) {
@@ -201,6 +205,7 @@ void AngleTable::mark_modified() {
 
 // R-U4: a copy into a larger array, each used row re-laid at its new width.
 void AngleTable::grow(int rows, int keys) {
+    const Entry called(*m_area, Group::array_io);
     const int nu = rows_used();
     const std::uint32_t old_width = row_width();
     const std::uint32_t new_width = width_of(keys);
@@ -220,6 +225,7 @@ void AngleTable::grow(int rows, int keys) {
 }
 
 int AngleTable::add_row(std::string_view name, bool free_hinges) {
+    const Entry called(*m_area, Group::array_io);
     const C6 c6 = c6_field(name, false, what(), "NAME");
     const AngleRowKind kind = angle_row_kind(name);
     if (kind != AngleRowKind::segment && free_hinges) {
@@ -254,6 +260,7 @@ int AngleTable::add_row(std::string_view name, bool free_hinges) {
 }
 
 int AngleTable::add_key_frame() {
+    const Entry called(*m_area, Group::array_io);
     const int nku = key_frames_used();
     const int nka = key_frames_allowed();
     if (nku >= nka) {
@@ -328,6 +335,7 @@ void AngleTable::set_value(int row, int key, double value) {
 }
 
 std::vector<std::uint8_t> AngleTable::item_bytes() const {
+    const Entry called(*m_area, Group::array_io);
     const auto view =
         m_area->storage().view(m_area->address(m_handle), 8U + row_width() * rows_used());
     return {view.begin(), view.end()};

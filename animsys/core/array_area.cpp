@@ -4,6 +4,8 @@
 // emulated core; every byte moved is moved in CoreStorage and charged on the cost model.
 #include "animsys/core/array_area.h"
 
+#include "animsys/core/routines.h"
+
 #include "emulator/text/ebcdic.h"
 
 #include <algorithm>
@@ -243,6 +245,7 @@ std::uint32_t ArrayArea::take(std::uint32_t block, std::uint32_t block_bytes) {
 
 ArrayHandle ArrayArea::allocate(ArrayKind kind, const ArrayName& name, std::uint32_t bytes,
                                 std::uint16_t width) {
+    const Entry called(*this, Group::arrays);
     if (kind == ArrayKind::free) {
         throw ArrayError("an array cannot be allocated as KIND free");
     }
@@ -276,6 +279,7 @@ ArrayHandle ArrayArea::allocate(ArrayKind kind, const ArrayName& name, std::uint
 }
 
 ArrayHandle ArrayArea::reserve_work_area(std::uint32_t bytes) {
+    const Entry called(*this, Group::arrays);
     std::uint32_t n = 0;
     for (const Key& key : m_keys) {
         n += key.live && key.kind == ArrayKind::work_area ? 1 : 0;
@@ -285,6 +289,7 @@ ArrayHandle ArrayArea::reserve_work_area(std::uint32_t bytes) {
 }
 
 void ArrayArea::free(ArrayHandle handle) {
+    const Entry called(*this, Group::arrays);
     const std::uint32_t block = resolve(handle);
     write_header(block, m_storage.load_u32(block), Key{}, 0, 0);
     m_keys[handle.id].live = false;
@@ -308,6 +313,7 @@ void ArrayArea::coalesce() {
 }
 
 void ArrayArea::compact() {
+    const Entry called(*this, Group::arrays);
     const std::vector<ContinuationLink> links = continuation_links();
     const std::uint32_t end = m_origin + m_length;
     std::uint32_t dest = m_origin;
@@ -356,6 +362,7 @@ std::uint32_t ArrayArea::largest_free_after_compaction(std::uint32_t also_free) 
 
 void ArrayArea::grow(ArrayHandle handle, std::uint32_t new_bytes,
                      std::span<const CopySegment> plan) {
+    const Entry called(*this, Group::arrays);
     const Key key = key_of(handle);
     std::uint32_t old_block = resolve(handle);
     const std::uint32_t old_capacity = m_storage.load_u32(old_block) - block_header_bytes;

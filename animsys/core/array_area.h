@@ -203,7 +203,8 @@ public:
     std::uint32_t length() const { return m_length; }
     emu::CoreStorage& storage() { return m_storage; }
     const emu::CoreStorage& storage() const { return m_storage; }
-    emu::Supervisor& supervisor() { return m_supervisor; }
+    // The supervisor is not part of the area: a const area still reaches it.
+    emu::Supervisor& supervisor() const { return m_supervisor; }
 
     // What the 360 executes to move `bytes` bytes from `from` to `to` (no MVC on the Model 44:
     // a fullword L/ST loop, halfwords where the two are not fullword-aligned alike), and to

@@ -5,6 +5,8 @@
 // stored, so what is read back is what the 360 would compute from the array.
 #include "animsys/core/control_curve.h"
 
+#include "animsys/core/routines.h"
+
 #include "emulator/core/error.h"
 #include "emulator/hfp/hfp.h"
 
@@ -26,6 +28,7 @@ std::uint16_t kind_code(ArrayKind kind) {
 
 ControlPathCurve ControlPathCurve::create(ArrayArea& area, ArrayKind kind, std::string_view name,
                                           std::span<const CurvePoint> points, std::uint16_t spare) {
+    const Entry called(area, Group::array_io);
     const std::string what = std::string(array_kind_name(kind)) + " " + std::string(name);
     if (!path_kind(kind)) {
         throw ArrayError(what + ": a path curve is a TCC or an ACC");
@@ -102,6 +105,7 @@ void ControlPathCurve::append_point(const CurvePoint& point) {
 
 RotationScaleCurve RotationScaleCurve::create(ArrayArea& area, ArrayKind kind,
                                               std::string_view name, int values) {
+    const Entry called(area, Group::array_io);
     if (kind != ArrayKind::rcc && kind != ArrayKind::scc) {
         throw ArrayError(std::string(array_kind_name(kind)) + " " + std::string(name) +
                          ": a value curve is an RCC or an SCC");
@@ -116,6 +120,7 @@ RotationScaleCurve::RotationScaleCurve(ArrayArea& area, ArrayHandle handle)
 
 RotationScaleCurve RotationScaleCurve::load(ArrayArea& area, ArrayKind kind, std::string_view name,
                                             std::span<const std::uint8_t> bytes) {
+    const Entry called(area, Group::array_io);
     if (kind != ArrayKind::rcc && kind != ArrayKind::scc) {
         throw ArrayError(std::string(array_kind_name(kind)) + " " + std::string(name) +
                          ": a value curve is an RCC or an SCC");

@@ -3,6 +3,8 @@
 // refreshed from it when the film is read, so set_addresses rewrites them in place.
 #include "animsys/core/film_table.h"
 
+#include "animsys/core/routines.h"
+
 #include "emulator/core/error.h"
 
 namespace anim {
@@ -41,6 +43,7 @@ std::vector<std::uint8_t> encode_row(const FilmScene& s, const std::string& what
 } // namespace
 
 FilmTable FilmTable::create(ArrayArea& area, std::string_view film, int rows) {
+    const Entry called(area, Group::array_io);
     return {area,
             create_table(area, ArrayKind::film_table, {.a = std::string(film), .b = "", .frame = 0},
                          rows, film_row_bytes, film_row_bytes)};
@@ -51,6 +54,7 @@ FilmTable::FilmTable(ArrayArea& area, ArrayHandle handle)
 
 FilmTable FilmTable::load(ArrayArea& area, std::string_view film,
                           std::span<const std::uint8_t> bytes) {
+    const Entry called(area, Group::array_io);
     const ArrayName name{.a = std::string(film), .b = "", .frame = 0};
     const std::string what = item_what(ArrayKind::film_table, name);
     (void)c6_field(film, false, what, "name");

@@ -3,6 +3,8 @@
 // 8-byte table header of sections 5, 7, 8, 9 and 10. Every field of a table lives in core.
 #include "animsys/core/row_table.h"
 
+#include "animsys/core/routines.h"
+
 #include "emulator/core/error.h"
 #include "emulator/core/hex_text.h"
 #include "emulator/hfp/hfp.h"
@@ -135,6 +137,7 @@ RowTable::RowTable(ArrayArea& area, ArrayHandle handle, ArrayKind kind, std::uin
 
 ArrayHandle RowTable::create_table(ArrayArea& area, ArrayKind kind, const ArrayName& name, int rows,
                                    std::uint16_t width, std::uint16_t third) {
+    const Entry called(area, Group::array_io);
     if (rows < 1 || rows > max_rows) {
         throw ArrayError(item_what(kind, name) + ": NA " + std::to_string(rows) +
                          " rows; a table has 1 to 32767 rows");
@@ -179,6 +182,7 @@ int RowTable::check_item_header(std::span<const std::uint8_t> bytes, std::uint16
 
 ArrayHandle RowTable::store_item(ArrayArea& area, ArrayKind kind, const ArrayName& name,
                                  std::span<const std::uint8_t> bytes, std::uint16_t width) {
+    const Entry called(area, Group::array_io);
     const int na = get_u16(bytes, 0);
     const ArrayHandle handle = area.allocate(
         kind, name, table_header_bytes + static_cast<std::uint32_t>(na) * width, width);

@@ -5,6 +5,8 @@
 // row in core is always one the thesis's programs could interpret.
 #include "animsys/core/sequence_table.h"
 
+#include "animsys/core/routines.h"
+
 #include "emulator/core/error.h"
 #include "emulator/core/hex_text.h"
 
@@ -517,6 +519,7 @@ SequenceEntry decode(std::span<const std::uint8_t> rows) {
 }
 
 SequenceTable SequenceTable::create(ArrayArea& area, std::string_view name, int rows) {
+    const Entry called(area, Group::array_io);
     return {area, create_table(area, ArrayKind::sequence_table,
                                {.a = std::string(name), .b = "", .frame = 0}, rows,
                                sequence_row_bytes, sequence_row_bytes)};
@@ -527,6 +530,7 @@ SequenceTable::SequenceTable(ArrayArea& area, ArrayHandle handle)
 
 SequenceTable SequenceTable::load(ArrayArea& area, std::string_view name,
                                   std::span<const std::uint8_t> bytes) {
+    const Entry called(area, Group::array_io);
     const ArrayName array_name{.a = std::string(name), .b = "", .frame = 0};
     const std::string what = item_what(ArrayKind::sequence_table, array_name);
     (void)c6_field(name, false, what, "name");
@@ -560,6 +564,7 @@ SequenceTable SequenceTable::load(ArrayArea& area, std::string_view name,
 }
 
 int SequenceTable::insert(const SequenceEntry& entry) {
+    const Entry called(area(), Group::array_io);
     const std::vector<std::uint8_t> rows = encode(entry);
     if (row_of(entry.name) != 0) {
         throw ArrayError(what() + ": sequence " + entry.name + " is already in the table");
@@ -591,6 +596,7 @@ int SequenceTable::row_of(std::string_view name) const {
 }
 
 std::optional<SequenceEntry> SequenceTable::find(std::string_view name) const {
+    const Entry called(area(), Group::array_io);
     const int r = row_of(name);
     if (r == 0) {
         return std::nullopt;
@@ -604,6 +610,7 @@ std::optional<SequenceEntry> SequenceTable::find(std::string_view name) const {
 }
 
 void SequenceTable::remove(std::string_view name) {
+    const Entry called(area(), Group::array_io);
     const std::optional<SequenceEntry> e = find(name);
     if (!e) {
         throw ArrayError(what() + ": sequence " + std::string(name) + " is not in the table");
@@ -619,6 +626,7 @@ void SequenceTable::remove(std::string_view name) {
 }
 
 std::vector<SequenceEntry> SequenceTable::entries() const {
+    const Entry called(area(), Group::array_io);
     std::vector<SequenceEntry> list;
     for (int r = 1; r <= rows_used();) {
         const std::uint8_t code = area().storage().load_u8(row_address(r) + 6);

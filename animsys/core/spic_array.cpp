@@ -6,6 +6,8 @@
 // leaves core as it was.
 #include "animsys/core/spic_array.h"
 
+#include "animsys/core/routines.h"
+
 #include "animsys/core/spic_rows.h"
 #include "emulator/core/error.h"
 
@@ -32,6 +34,7 @@ const char* spic_row_kind_name(SpicRowKind kind) {
 // ---- creation and views ----
 
 SpicArray SpicArray::create(ArrayArea& area, std::string_view name, std::uint16_t rows_estimate) {
+    const Entry called(area, Group::array_io);
     const int na = std::max<int>(rows_estimate, 2);
     if (na > max_rows) {
         throw ArrayError("SPIC " + std::string(name) + " asks " + std::to_string(na) +
@@ -54,6 +57,7 @@ SpicArray::SpicArray(ArrayArea& area, ArrayHandle handle) : m_area(&area), m_han
 
 SpicArray SpicArray::load(ArrayArea& area, std::string_view name,
                           std::span<const std::uint8_t> bytes) {
+    const Entry called(area, Group::array_io);
     const C6 own = c6_name(name);
     const int rows = static_cast<int>(bytes.size() / spic_row_bytes);
     const int na = bytes.size() >= 4 ? be16(bytes, 0) : 0;
@@ -469,6 +473,7 @@ void SpicArray::touch() {
 }
 
 void SpicArray::set_principal(std::string_view b_name, std::string_view a_name) {
+    const Entry called(*m_area, Group::array_io);
     if (last_row() >= principal_row) {
         throw ArrayError(spic_text() + " already has its principal node (row 2, " +
                          node(principal_row).name + ")");
@@ -528,14 +533,17 @@ std::optional<C6> SpicArray::foreign_a(std::string_view a_name) const {
 
 int SpicArray::add_son(int father_row, std::string_view b_name, std::string_view a_name,
                        int hinge_row) {
+    const Entry called(*m_area, Group::array_io);
     return add_upic_son(father_row, b_name, foreign_a(a_name), hinge_row);
 }
 
 int SpicArray::add_standalone_son(int father_row, std::string_view b_name, int hinge_row) {
+    const Entry called(*m_area, Group::array_io);
     return add_upic_son(father_row, b_name, blanks(), hinge_row);
 }
 
 int SpicArray::add_label(int father_row, std::string_view label_name) {
+    const Entry called(*m_area, Group::array_io);
     check_node_row(father_row, "cannot be a father");
     const C6 n = c6_name(label_name);
     check_tree_name(label_name, true);
@@ -549,6 +557,7 @@ int SpicArray::add_label(int father_row, std::string_view label_name) {
 }
 
 void SpicArray::delete_branch(int row) {
+    const Entry called(*m_area, Group::array_io);
     if (row == principal_row) {
         throw ArrayError(spic_text() +
                          ": row 2 is the principal node; a branch below it may be deleted, the "
@@ -595,6 +604,7 @@ void SpicArray::delete_branch(int row) {
 }
 
 void SpicArray::free_arrays() {
+    const Entry called(*m_area, Group::array_io);
     const std::vector<Segment> chain = segments();
     for (auto s = chain.rbegin(); s != chain.rend(); ++s) {
         m_area->free(s->handle);
@@ -604,6 +614,7 @@ void SpicArray::free_arrays() {
 // ---- merging, the library form, validation ----
 
 void SpicArray::merge_chain() {
+    const Entry called(*m_area, Group::array_io);
     validate();
     const std::vector<Segment> before = segments();
     if (before.size() == 1) {
@@ -637,6 +648,7 @@ void SpicArray::merge_chain() {
 }
 
 std::vector<std::uint8_t> SpicArray::item_bytes() const {
+    const Entry called(*m_area, Group::array_io);
     validate();
     const std::vector<Row> rows = decode_all(all_rows());
     const int last = static_cast<int>(rows.size()) - 1;
@@ -669,6 +681,7 @@ std::vector<std::uint8_t> SpicArray::item_bytes() const {
 }
 
 void SpicArray::validate() const {
+    const Entry called(*m_area, Group::array_io);
     const std::vector<Segment> chain = segments();
     const emu::CoreStorage& core = m_area->storage();
     std::size_t k = 0;

@@ -6,6 +6,8 @@
 // specification exception.
 #include "animsys/core/upic_array.h"
 
+#include "animsys/core/routines.h"
+
 #include "emulator/core/error.h"
 #include "emulator/hfp/hfp.h"
 
@@ -33,11 +35,13 @@ constexpr bool upic_form(ArrayKind kind) {
 
 UpicArray UpicArray::create(ArrayArea& area, std::string_view a, std::string_view b,
                             std::uint16_t points, std::uint16_t hinges) {
+    const Entry called(area, Group::array_io);
     return create(area, ArrayKind::upic, a, b, points, hinges);
 }
 
 UpicArray UpicArray::create(ArrayArea& area, ArrayKind kind, std::string_view a, std::string_view b,
                             std::uint16_t points, std::uint16_t hinges) {
+    const Entry called(area, Group::array_io);
     if (!upic_form(kind)) {
         throw ArrayError(std::string("a ") + array_kind_name(kind) + " is not in UPIC form");
     }
@@ -66,6 +70,7 @@ UpicArray::UpicArray(ArrayArea& area, ArrayHandle handle) : m_area(&area), m_han
 
 UpicArray UpicArray::load(ArrayArea& area, std::string_view a, std::string_view b,
                           std::span<const std::uint8_t> bytes, ArrayKind kind) {
+    const Entry called(area, Group::array_io);
     std::string what = std::string(array_kind_name(kind)) + " " + std::string(a);
     if (!b.empty()) {
         what += "." + std::string(b);
@@ -154,6 +159,7 @@ void UpicArray::check_item(std::span<const std::uint8_t> bytes, ArrayKind kind,
 }
 
 std::vector<std::uint8_t> UpicArray::item_bytes() const {
+    const Entry called(*m_area, Group::array_io);
     const auto view = m_area->storage().view(m_area->address(m_handle),
                                              std::uint32_t{rows_used()} * upic_row_bytes);
     return {view.begin(), view.end()};
@@ -297,6 +303,7 @@ void UpicArray::move_rows(int from_row, int to_row, int rows) {
 }
 
 int UpicArray::insert_point(int row, const UpicPoint& point) {
+    const Entry called(*m_area, Group::array_io);
     const int nu = rows_used();
     if (row < first_flesh_row() || row > nu + 1) {
         throw ArrayError("UPIC " + m_area->name(m_handle) + ": a point cannot be inserted at row " +
@@ -315,6 +322,7 @@ int UpicArray::insert_point(int row, const UpicPoint& point) {
 }
 
 void UpicArray::delete_point(int row) {
+    const Entry called(*m_area, Group::array_io);
     if (row >= 2 && row <= hinges_used() + 1) {
         throw HingeDeletionRefused();
     }
@@ -333,6 +341,7 @@ void UpicArray::delete_point(int row) {
 }
 
 UpicArray UpicArray::copy(ArrayArea& area, const UpicArray& source, const ArrayName& name) {
+    const Entry called(area, Group::array_io);
     const std::uint16_t nu = source.rows_used();
     const std::uint32_t bytes = std::uint32_t{nu} * upic_row_bytes;
     const ArrayHandle handle = area.allocate(ArrayKind::upic, name, bytes, upic_row_bytes);
@@ -348,6 +357,7 @@ UpicArray UpicArray::copy(ArrayArea& area, const UpicArray& source, const ArrayN
 }
 
 int UpicArray::add_point(const UpicPoint& point) {
+    const Entry called(*m_area, Group::array_io);
     int na = rows_allowed();
     const int nu = rows_used();
     if (nu >= na) {
@@ -371,6 +381,7 @@ int UpicArray::add_point(const UpicPoint& point) {
 }
 
 int UpicArray::add_hinge(const UpicPoint& point) {
+    const Entry called(*m_area, Group::array_io);
     int na = rows_allowed();
     int nu = rows_used();
     int ha = hinges_allowed();

@@ -2,6 +2,8 @@
 // decisions (the 2250's mapping, one frame per picture) and docs/plotter-835.md for the device.
 #include "animsys/display/film_output.h"
 
+#include "animsys/core/routines.h"
+
 #include <algorithm>
 #include <array>
 #include <sstream>
@@ -101,6 +103,7 @@ std::string FilmReport::text() const {
 FilmOutput::FilmOutput(ArrayArea& area, emu::plotting::CalCompPlotter& plotter,
                        emu::DeviceAddress plotter_address, std::uint32_t buffer_bytes)
     : m_area(area), m_plotter(plotter), m_address(plotter_address), m_buffer_bytes(buffer_bytes) {
+    const Entry called(area, Group::film);
     open();
 }
 
@@ -129,6 +132,7 @@ template <typename Trace> FilmReport FilmOutput::expose(const std::string& name,
 }
 
 FilmReport FilmOutput::plot(const Picture& picture) {
+    const Entry called(m_area, Group::film);
     check_picture(m_area, picture);
     return expose(picture.name,
                   [&](PictureSink& sink) { trace_picture(m_area, picture, sink, true); });
@@ -136,6 +140,7 @@ FilmReport FilmOutput::plot(const Picture& picture) {
 
 FilmReport FilmOutput::plot_frames(std::string_view name, std::span<const Picture> frames,
                                    const FrameGrid& grid) {
+    const Entry called(m_area, Group::film);
     if (frames.size() > static_cast<std::size_t>(max_frames)) {
         throw ArrayError("frames " + std::string(name) + ": " + std::to_string(frames.size()) +
                          " pictures; FMT12 shows at most 16");
@@ -148,6 +153,7 @@ FilmReport FilmOutput::plot_frames(std::string_view name, std::span<const Pictur
 }
 
 void FilmOutput::finish() {
+    const Entry called(m_area, Group::film);
     if (m_plotter.open()) {
         m_plotter.plot(0.0, 0.0, emu::plotting::end_of_run);
     }

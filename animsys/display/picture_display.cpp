@@ -3,11 +3,14 @@
 // emulated core as the list is built; the list itself is built in core by the graphics library.
 #include "animsys/display/picture_display.h"
 
+#include "animsys/core/routines.h"
+
 #include "animsys/core/upic_array.h"
 #include "emulator/core/time_text.h"
 #include "emulator/text/ebcdic.h"
 
 #include <array>
+#include <optional>
 #include <sstream>
 
 namespace anim {
@@ -168,6 +171,7 @@ std::string PictureReport::text() const {
 }
 
 void check_picture(ArrayArea& area, const Picture& picture) {
+    const Entry called(area, Group::trace);
     const std::string what = "picture " + picture.name;
     for (std::size_t k = 0; k < picture.upics.size(); ++k) {
         const ArrayHandle handle = picture.upics[k];
@@ -216,6 +220,11 @@ void check_picture(ArrayArea& area, const Picture& picture) {
 }
 
 void trace_picture(ArrayArea& area, const Picture& picture, PictureSink& sink, bool charge) {
+    // The uncharged count pass is the host's look ahead (docs/faithfulness.md), not a call.
+    std::optional<Entry> called;
+    if (charge) {
+        called.emplace(area, Group::trace);
+    }
     sink.viewport(gfx::Viewport{});
     trace_contents(area, picture, sink, charge);
     const std::string& title = picture.options.title;
@@ -245,6 +254,10 @@ gfx::Viewport frame_viewport(int index, const FrameGrid& grid) {
 
 void trace_frames(ArrayArea& area, std::span<const Picture> frames, const FrameGrid& grid,
                   PictureSink& sink, bool charge) {
+    std::optional<Entry> called; // as trace_picture's
+    if (charge) {
+        called.emplace(area, Group::trace);
+    }
     for (std::size_t k = 0; k < frames.size(); ++k) {
         const int index = static_cast<int>(k);
         sink.viewport(frame_viewport(index, grid));
@@ -260,6 +273,7 @@ void trace_frames(ArrayArea& area, std::span<const Picture> frames, const FrameG
 
 PictureDisplay::PictureDisplay(ArrayArea& area, gfx::DisplayLibrary& library)
     : m_area(area), m_library(library), m_capacity(library.buffer_limit()) {
+    const Entry called(area, Group::display);
     m_buffer =
         m_area.allocate(ArrayKind::io_buffer, {.a = "*G2250", .b = "", .frame = 0}, m_capacity, 2);
 }
@@ -321,6 +335,7 @@ PictureReport PictureDisplay::present(const std::string& name, Trace&& trace) {
 }
 
 PictureReport PictureDisplay::show(const Picture& picture) {
+    const Entry called(m_area, Group::display);
     check_picture(m_area, picture);
     return present(picture.name, [&](PictureSink& sink, bool charge) {
         trace_picture(m_area, picture, sink, charge);
@@ -329,6 +344,7 @@ PictureReport PictureDisplay::show(const Picture& picture) {
 
 PictureReport PictureDisplay::show_frames(std::string_view name, std::span<const Picture> frames,
                                           const FrameGrid& grid) {
+    const Entry called(m_area, Group::display);
     if (frames.size() > static_cast<std::size_t>(max_frames)) {
         throw ArrayError("frames " + std::string(name) + ": " + std::to_string(frames.size()) +
                          " pictures; FMT12 shows at most 16");

@@ -1,7 +1,8 @@
-// The demonstration job; see motion_job.h. The segment sizes are reconstructed: the thesis plans
-// a resident control program of 20-30K and overlays for the rest, the whole under 100K (R-M1,
-// R-O3); these four segments and LOAD come to 31K, and each fits the 16K overlay area.
+// The demonstration job; see motion_job.h. Its routines run from the animation system's overlay
+// segments (animsys/core/routines.h, docs/overlays.md), read from the system pack.
 #include "animsys/jobs/motion_job.h"
+
+#include "animsys/core/routines.h"
 
 #include "animsys/core/spic_array.h"
 #include "animsys/core/upic_array.h"
@@ -19,17 +20,9 @@ namespace anim {
 
 namespace {
 
-struct SegmentPlan {
-    const char* name;
-    std::uint32_t bytes;
-};
-// MAP: motion mapping; PLAY: the sequence interpreter and the 2250 library (a frame is computed
-// and shown without an overlay load between); FILM: the interpreter and the CalComp library;
-// REPORT: the listing, its line buffer at 1,024 and its CCWs at 1,160.
-constexpr SegmentPlan segment_plan[] = {
-    {"MAP", 2'048}, {"PLAY", 14'336}, {"FILM", 12'288}, {"REPORT", 2'048}};
-constexpr std::uint32_t report_line_buffer = 1'024;
-constexpr std::uint32_t report_ccw_area = 1'160;
+// REPORT's data areas: the listing line, then its CCWs.
+constexpr std::uint32_t report_line_buffer = 0;
+constexpr std::uint32_t report_ccw_area = 136;
 
 // A SPIC and its UPICs from the libraries into core, as they are stored (the rest pose).
 struct StoredPicture {
@@ -90,13 +83,8 @@ std::unique_ptr<emu::PackSegmentLibrary> segments_on_the_pack(emu::SystemService
                                                               emu::DatasetServices& services) {
     emu::OverlaySupervisor& overlays = m.overlays();
     std::vector<emu::SegmentImage> images;
-    auto declare = [&](const std::string& name, std::uint32_t bytes) {
-        const auto known = overlays.find(name);
-        images.push_back(overlays.image(known ? *known : overlays.declare(name, bytes)));
-    };
-    declare("LOAD", batch::load_segment_bytes);
-    for (const SegmentPlan& s : segment_plan) {
-        declare(s.name, s.bytes);
+    for (const emu::SegmentId id : overlays.segments()) {
+        images.push_back(overlays.image(id));
     }
     bool installed = true;
     try {
@@ -108,10 +96,6 @@ std::unique_ptr<emu::PackSegmentLibrary> segments_on_the_pack(emu::SystemService
         emu::PackSegmentLibrary::install(services, 0, images);
     }
     return std::make_unique<emu::PackSegmentLibrary>(services);
-}
-
-emu::Ticks enter(emu::SystemServices& m, const char* segment) {
-    return m.overlays().enter(*m.overlays().find(segment));
 }
 
 // What the passes after MAP share.
@@ -224,7 +208,6 @@ void show_grid(const MotionRun& run, PictureDisplay& display) {
 void play_pass(const MotionRun& run) {
     emu::Supervisor& s = run.m.supervisor();
     const emu::Ticks t = s.now();
-    run.report.segment_load_ns += enter(run.m, "PLAY");
     {
         // The display's buffer in core lives as long as the pass.
         emu::graphics::DisplayLibrary graphics(s, run.m.addresses().display,
@@ -245,7 +228,6 @@ void film_pass(const MotionRun& run) {
     emu::Supervisor& s = run.m.supervisor();
     const MotionJobOptions& options = run.options;
     const emu::Ticks t = s.now();
-    run.report.segment_load_ns += enter(run.m, "FILM");
     emu::plotting::CalCompPlotter plotter(s);
     FilmOutput film(run.area, plotter, run.m.addresses().plotter);
     for (const std::string& name : shown_sequences(options)) {
@@ -268,10 +250,10 @@ void film_pass(const MotionRun& run) {
 
 // 6. REPORT on the 1403.
 void report_pass(const MotionRun& run) {
+    const Entry called(run.area, Group::report);
     emu::SystemServices& m = run.m;
     MotionJobReport& report = run.report;
     const MotionJobOptions& options = run.options;
-    report.segment_load_ns += enter(m, "REPORT");
     report.at_end = run.area.snapshot("AT THE END OF THE JOB");
     std::vector<std::string> lines{"M44 MOTION JOB   " + options.source_sequence +
                                    ", MAPPED ONTO " + options.target_spic + " AS " +
@@ -281,18 +263,11 @@ void report_pass(const MotionRun& run) {
                   report.busiest.when + ":\n" + report.busiest.text)) {
         lines.push_back(std::move(line));
     }
-    const std::uint32_t base = m.overlays().overlay_origin();
+    const std::uint32_t base = data_origin(m.overlays(), "REPORT");
     report.printing_ns = print_listing(
         m,
         PrinterArea{.line_buffer = base + report_line_buffer, .ccw_area = base + report_ccw_area},
         lines, "motion job");
-    for (const emu::SegmentId id : m.overlays().segments()) {
-        const emu::SegmentStats& st = m.overlays().stats(id);
-        report.segments.push_back(m.overlays().image(id).name + ": " +
-                                  std::to_string(m.overlays().image(id).bytes.size()) + " BYTES, " +
-                                  std::to_string(st.loads) + " LOADS, " + emu::ms_text(st.load_ns) +
-                                  " MS");
-    }
     m.supervisor().write_console("M44 MOTION JOB ENDED: " + std::to_string(report.frames.size()) +
                                  " FRAMES SHOWN, " + std::to_string(report.film.size()) +
                                  " ON FILM");
@@ -359,9 +334,14 @@ std::string MotionJobReport::text() const {
     if (!film.empty()) {
         out += std::to_string(film.size()) + " FILM FRAMES PLOTTED ON THE 835\n";
     }
-    out += "OVERLAY SEGMENTS (FROM THE SYSTEM PACK):\n";
+    out += "OVERLAY SEGMENTS (FROM THE SYSTEM PACK), SEGMENT LOADS " + emu::ms_text(segment_load_ns) +
+           " MS:\n";
     for (const std::string& s : segments) {
         out += "  " + s + "\n";
+    }
+    out += "CPU CHARGED BY ROUTINE GROUP (MODEL 44 COST MODEL):\n";
+    for (const std::string& g : groups) {
+        out += "  " + g + "\n";
     }
     out += "PLAY PASS " + emu::ms_text(play_ns) + " MS, FILM PASS " + emu::ms_text(film_ns) +
            " MS, PRINTING " + emu::ms_text(printing_ns) + " MS, WHOLE JOB " +
@@ -369,35 +349,29 @@ std::string MotionJobReport::text() const {
     return out;
 }
 
-MotionJobReport run_motion_job(emu::SystemServices& m, emu::DatasetServices& services,
+namespace {
+
+// The program's main routine: everything after the job step has made the pack the system device.
+MotionJobReport motion_program(emu::SystemServices& m, emu::DatasetServices& services,
                                Libraries& libraries, ArrayArea& area,
                                const std::vector<emu::CardImage>& deck,
                                const std::string& deck_name, const MotionJobOptions& options,
                                ShownPictureSink* sink) {
+    const Entry called(m.supervisor(), Group::control);
     emu::Supervisor& s = m.supervisor();
     MotionJobReport report;
     const emu::Ticks start = s.now();
     const emu::Ticks cpu_start = s.cpu().total_ns();
 
-    // 1. The system pack: the segments are read from it from now on.
-    emu::SegmentLibrary& cards = m.overlays().library();
-    const std::unique_ptr<emu::PackSegmentLibrary> pack = segments_on_the_pack(m, services);
-    m.overlays().use_library(*pack);
-    struct Restore {
-        emu::OverlaySupervisor& overlays;
-        emu::SegmentLibrary& library;
-        ~Restore() { overlays.use_library(library); }
-    } restore{m.overlays(), cards};
-
     // 2. LOAD.
     report.load = batch::run_load_job(m, area, libraries, deck, deck_name);
     if (!report.load.load) {
         report.elapsed_ns = s.now() - start;
+        report.cpu_ns = s.cpu().total_ns() - cpu_start;
         return report;
     }
 
     // 3. MAP.
-    report.segment_load_ns += enter(m, "MAP");
     s.write_console("M44 MAP " + options.source_sequence + " ONTO " + options.target_spic + " AS " +
                     options.mapped_sequence);
     report.mapping = map_motion(area, libraries, options.source_sequence, options.target_spic,
@@ -411,6 +385,65 @@ MotionJobReport run_motion_job(emu::SystemServices& m, emu::DatasetServices& ser
     report_pass(run);
     report.elapsed_ns = s.now() - start;
     report.cpu_ns = s.cpu().total_ns() - cpu_start;
+    return report;
+}
+
+// One line a segment: where it sits, its size, its loads.
+std::vector<std::string> segment_lines(const emu::OverlaySupervisor& overlays) {
+    std::vector<std::string> lines;
+    char line[160];
+    for (const emu::SegmentId id : overlays.segments()) {
+        const emu::SegmentPlace p = overlays.place(id);
+        const emu::SegmentStats& st = overlays.stats(id);
+        std::snprintf(line, sizeof line, "%-8s %-8s X'%05X' %6u BYTES %7llu ENTRIES %3llu LOADS %10s MS",
+                      p.name.c_str(),
+                      p.root ? "(ROOT)" : (p.father ? overlays.place(*p.father).name.c_str() : "-"),
+                      p.origin, p.code_bytes + p.data_bytes,
+                      static_cast<unsigned long long>(st.entries),
+                      static_cast<unsigned long long>(st.loads), emu::ms_text(st.load_ns).c_str());
+        lines.emplace_back(line);
+    }
+    return lines;
+}
+
+// One line a routine group: its calls and the CPU time its routines charged.
+std::vector<std::string> group_lines(const emu::OverlaySupervisor& overlays) {
+    std::vector<std::string> lines;
+    char line[160];
+    for (const emu::GroupId id : overlays.groups()) {
+        const emu::GroupStats& st = overlays.group_stats(id);
+        std::snprintf(line, sizeof line, "%-8s IN %-8s %8llu CALLS %12s MS", overlays.group_name(id).c_str(),
+                      overlays.place(overlays.group_segment(id)).name.c_str(),
+                      static_cast<unsigned long long>(st.calls), emu::ms_text(st.cpu_ns).c_str());
+        lines.emplace_back(line);
+    }
+    return lines;
+}
+
+} // namespace
+
+MotionJobReport run_motion_job(emu::SystemServices& m, emu::DatasetServices& services,
+                               Libraries& libraries, ArrayArea& area,
+                               const std::vector<emu::CardImage>& deck,
+                               const std::string& deck_name, const MotionJobOptions& options,
+                               ShownPictureSink* sink) {
+    // 1. The job step (the operator's and the system's part, not the program's): the system
+    // pack holds the segments, and they are read from it from now on.
+    emu::OverlaySupervisor& overlays = m.overlays();
+    emu::SegmentLibrary& cards = overlays.library();
+    const std::unique_ptr<emu::PackSegmentLibrary> pack = segments_on_the_pack(m, services);
+    overlays.use_library(*pack);
+    struct Restore {
+        emu::OverlaySupervisor& overlays;
+        emu::SegmentLibrary& library;
+        ~Restore() { overlays.use_library(library); }
+    } restore{overlays, cards};
+    const emu::Ticks loads_before = overlays.total_load_ns();
+    MotionJobReport report =
+        motion_program(m, services, libraries, area, deck, deck_name, options, sink);
+    report.segment_load_ns = overlays.total_load_ns() - loads_before;
+    report.segments = segment_lines(overlays);
+    report.groups = group_lines(overlays);
     return report;
 }
 

@@ -77,7 +77,8 @@ struct MotionJobReport {
     std::optional<Playback> playback; // the frames' buffer loads played from the pack (R-V2, R-V3)
     std::vector<FilmReport> film;
     std::vector<std::string> segments; // the overlay statistics, one line a segment
-    emu::Ticks segment_load_ns = 0;
+    std::vector<std::string> groups;   // CPU time by routine group, one line a group
+    emu::Ticks segment_load_ns = 0;    // the overlay loads during the job
     emu::Ticks play_ns = 0; // the PLAY pass, emulated
     emu::Ticks film_ns = 0; // the FILM pass
     emu::Ticks printing_ns = 0;

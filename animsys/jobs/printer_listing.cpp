@@ -1,6 +1,8 @@
 // A listing on the 1403; see printer_listing.h.
 #include "animsys/jobs/printer_listing.h"
 
+#include "animsys/core/routines.h"
+
 #include "emulator/supervisor/channel_program.h"
 #include "emulator/text/ebcdic.h"
 
@@ -18,6 +20,7 @@ constexpr std::size_t line_bytes = 132;
 
 emu::Ticks print_listing(emu::SystemServices& m, const PrinterArea& area,
                          const std::vector<std::string>& lines, const std::string& job) {
+    const Entry called(m.supervisor(), Group::listing);
     emu::Supervisor& s = m.supervisor();
     emu::CoreStorage& core = m.storage();
     const emu::Ticks start = s.now();

@@ -4,6 +4,8 @@
 // point moved in place (the loop of geometry_cost.cpp, charged).
 #include "animsys/picture/inbetween.h"
 
+#include "animsys/core/routines.h"
+
 #include "animsys/core/upic_array.h"
 #include "animsys/picture/geometry_cost.h"
 #include "animsys/picture/spic_ops.h"
@@ -59,6 +61,7 @@ double inbetween_fraction(int i, int n) {
 InbetweenPicture inbetween_at(ArrayArea& area, const CompletedPicture& from,
                               const CompletedPicture& to, double t, std::string_view name,
                               std::uint16_t frame) {
+    const Entry called(area, Group::inbetween);
     emu::Supervisor& sup = area.supervisor();
     InbetweenPicture made{.picture = {.name = std::string(name), .frame = frame, .parts = {}}};
     try {
@@ -92,6 +95,7 @@ InbetweenPicture inbetween_at(ArrayArea& area, const CompletedPicture& from,
 std::vector<CompletedPicture> inbetween_points(ArrayArea& area, const CompletedPicture& from,
                                                const CompletedPicture& to, int n,
                                                std::string_view name, std::uint16_t first_frame) {
+    const Entry called(area, Group::inbetween);
     check_count(n, first_frame, "in-betweening");
     check_same_structure(area, from, to);
     c6_name(name);
@@ -127,6 +131,7 @@ std::vector<CompletedPicture> inbetween_angles(ArrayArea& area, const SpicArray&
                                                const AngleTable& table, int key_from, int key_to,
                                                int n, std::string_view name,
                                                std::uint16_t first_frame) {
+    const Entry called(area, Group::inbetween);
     check_count(n, first_frame, "in-betweening");
     if (key_from >= key_to) {
         throw ArrayError("angle table " + area.name(table.handle()) + ": column " +
@@ -157,6 +162,7 @@ std::vector<CompletedPicture> inbetween_angles(ArrayArea& area, const SpicArray&
 
 PointDistance max_point_distance(ArrayArea& area, const CompletedPicture& a,
                                  const CompletedPicture& b) {
+    const Entry called(area, Group::inbetween);
     check_same_structure(area, a, b);
     PointDistance worst;
     for (std::size_t k = 0; k < a.parts.size(); ++k) {

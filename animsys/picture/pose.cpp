@@ -5,6 +5,8 @@
 // them, or none: a CORE FULL frees those already made) and written.
 #include "animsys/picture/pose.h"
 
+#include "animsys/core/routines.h"
+
 #include "animsys/core/upic_array.h"
 #include "animsys/picture/geometry_cost.h"
 #include "animsys/picture/spic_ops.h"
@@ -240,6 +242,7 @@ void make_arrays(const PoseContext& pose, const std::vector<Planned>& plan,
 } // namespace
 
 PoseValues column_values(ArrayArea& area, const AngleTable& table, int key) {
+    const Entry called(area, Group::pose);
     const int nku = table.key_frames_used();
     if (key < 1 || key > nku) {
         throw ArrayError(table_text(area, table) + ": column " + std::to_string(key) +
@@ -305,6 +308,7 @@ PoseValues interpolate(const PoseValues& from, const PoseValues& to, double t) {
 
 FrameResult compute_frame(ArrayArea& area, const SpicArray& spic, const AngleTable& table, int key,
                           std::string_view frame_set) {
+    const Entry called(area, Group::pose);
     const emu::Ticks before = area.supervisor().cpu().total_ns();
     const PoseValues values = column_values(area, table, key);
     FrameResult result =
@@ -317,6 +321,7 @@ FrameResult compute_frame(ArrayArea& area, const SpicArray& spic, const AngleTab
 FrameResult compute_pose(ArrayArea& area, const SpicArray& spic, const AngleTable& table,
                          const PoseValues& values, std::string_view frame_set, std::uint16_t frame,
                          const std::string& column) {
+    const Entry called(area, Group::pose);
     emu::Supervisor& sup = area.supervisor();
     const emu::Ticks before = sup.cpu().total_ns();
     const std::string spic_text = "SPIC " + spic.name();
@@ -343,6 +348,7 @@ FrameResult compute_pose(ArrayArea& area, const SpicArray& spic, const AngleTabl
 }
 
 void free_picture(ArrayArea& area, const CompletedPicture& picture) {
+    const Entry called(area, Group::pose);
     for (const PicturePart& part : picture.parts) {
         if (area.live(part.handle)) {
             area.free(part.handle);

@@ -1,6 +1,8 @@
 // Appending a SPIC and transposing a branch; see spic_graft.h.
 #include "animsys/picture/spic_graft.h"
 
+#include "animsys/core/routines.h"
+
 #include "animsys/picture/geometry_cost.h"
 #include "animsys/picture/spic_ops.h"
 
@@ -88,6 +90,7 @@ int graft(ArrayArea& area, SpicArray& target, int father_row, int hinge_row,
 
 int append_spic(ArrayArea& area, SpicArray& spic, int father_row, const SpicArray& other,
                 int hinge_row) {
+    const Entry called(area, Group::spic_ops);
     if (other.handle() == spic.handle()) {
         throw ArrayError("SPIC " + spic.name() + " cannot be appended to itself");
     }
@@ -104,6 +107,7 @@ int append_spic(ArrayArea& area, SpicArray& spic, int father_row, const SpicArra
 
 int transpose(ArrayArea& area, SpicArray& from, int row, SpicArray& to, int father_row,
               int hinge_row) {
+    const Entry called(area, Group::spic_ops);
     if (from.handle() == to.handle()) {
         throw ArrayError("SPIC " + from.name() +
                          ": a branch is transposed to another SPIC; within one, detach and attach");

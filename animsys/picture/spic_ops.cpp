@@ -4,6 +4,8 @@
 // one leaves core as it was.
 #include "animsys/picture/spic_ops.h"
 
+#include "animsys/core/routines.h"
+
 #include "animsys/picture/geometry_cost.h"
 
 #include <algorithm>
@@ -85,6 +87,7 @@ void move_branch(ArrayArea& area, SpicArray& spic, int row, const Affine& map,
 } // namespace
 
 std::optional<ArrayHandle> find_upic(ArrayArea& area, const ArrayName& name) {
+    const Entry called(area, Group::spic_ops);
     const auto a = c6_name(name.a);
     const auto b = c6_name(name.b);
     const emu::CoreStorage& core = area.storage();
@@ -111,6 +114,7 @@ std::optional<ArrayHandle> find_upic(ArrayArea& area, const ArrayName& name) {
 }
 
 UpicArray node_upic(ArrayArea& area, const SpicArray& spic, int row) {
+    const Entry called(area, Group::spic_ops);
     const SpicNode n = spic.node(row);
     if (!upic_node(n.kind)) {
         throw ArrayError(spic_text(spic) + ", row " + std::to_string(row) + " (" + n.name +
@@ -156,6 +160,7 @@ std::vector<int> branch_rows(const SpicArray& spic, int row) {
 
 int attach(ArrayArea& area, SpicArray& spic, int father_row, std::string_view b_name,
            std::string_view a_name, int hinge_row) {
+    const Entry called(area, Group::spic_ops);
     const SpicNode father = spic.node(father_row);
     const int owner = upic_node(father.kind) ? father_row : hinge_owner(spic, father_row);
     if (owner == 0) {
@@ -191,6 +196,7 @@ int attach(ArrayArea& area, SpicArray& spic, int father_row, std::string_view b_
 }
 
 SpicArray detach(ArrayArea& area, SpicArray& spic, int row, std::string_view new_name) {
+    const Entry called(area, Group::spic_ops);
     if (row == SpicArray::principal_row) {
         throw ArrayError(spic_text(spic) + ": row 2 is the principal node; the whole SPIC is " +
                          "already a SPIC of its own");
@@ -243,6 +249,7 @@ SpicArray detach(ArrayArea& area, SpicArray& spic, int row, std::string_view new
 }
 
 void relocate_pivot(ArrayArea& area, SpicArray& spic, int row, double x, double y) {
+    const Entry called(area, Group::spic_ops);
     UpicArray own = node_upic(area, spic, row);
     std::vector<std::pair<UpicArray, int>> moves{{own, UpicArray::pivot_row}};
     if (row != SpicArray::principal_row) {
@@ -264,6 +271,7 @@ void relocate_pivot(ArrayArea& area, SpicArray& spic, int row, double x, double 
 }
 
 void rotate_branch(ArrayArea& area, SpicArray& spic, int row, double degrees, Centre centre) {
+    const Entry called(area, Group::spic_ops);
     const auto [cx, cy] = centre_of(area, spic, row, centre);
     const geometry::SinCos sc = geometry::fortran_sin_cos(area.supervisor(), degrees);
     move_branch(area, spic, row, Affine::rotation(sc, cx, cy),
@@ -271,6 +279,7 @@ void rotate_branch(ArrayArea& area, SpicArray& spic, int row, double degrees, Ce
 }
 
 void scale_branch(ArrayArea& area, SpicArray& spic, int row, double factor, Centre centre) {
+    const Entry called(area, Group::spic_ops);
     if (!(factor > 0.0)) {
         throw ArrayError(row_text(spic, row) + ": scale factor " + std::to_string(factor) +
                          " is not above 0");
@@ -281,6 +290,7 @@ void scale_branch(ArrayArea& area, SpicArray& spic, int row, double factor, Cent
 }
 
 void translate_branch(ArrayArea& area, SpicArray& spic, int row, double dx, double dy) {
+    const Entry called(area, Group::spic_ops);
     move_branch(area, spic, row, Affine::translation(dx, dy),
                 geometry::PointLoop::translate_in_place);
 }
@@ -296,21 +306,25 @@ void need_principal(const SpicArray& spic) {
 } // namespace
 
 void rotate_spic(ArrayArea& area, SpicArray& spic, double degrees, Centre centre) {
+    const Entry called(area, Group::spic_ops);
     need_principal(spic);
     rotate_branch(area, spic, SpicArray::principal_row, degrees, centre);
 }
 
 void scale_spic(ArrayArea& area, SpicArray& spic, double factor, Centre centre) {
+    const Entry called(area, Group::spic_ops);
     need_principal(spic);
     scale_branch(area, spic, SpicArray::principal_row, factor, centre);
 }
 
 void translate_spic(ArrayArea& area, SpicArray& spic, double dx, double dy) {
+    const Entry called(area, Group::spic_ops);
     need_principal(spic);
     translate_branch(area, spic, SpicArray::principal_row, dx, dy);
 }
 
 std::vector<JointGap> joint_gaps(ArrayArea& area, const SpicArray& spic) {
+    const Entry called(area, Group::spic_ops);
     std::vector<JointGap> gaps;
     for (const SpicNode& n : spic.nodes()) {
         if (n.row == SpicArray::principal_row || !upic_node(n.kind)) {

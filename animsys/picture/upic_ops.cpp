@@ -5,6 +5,8 @@
 // was. The loop each one stands for is charged once per call (geometry_cost.cpp).
 #include "animsys/picture/upic_ops.h"
 
+#include "animsys/core/routines.h"
+
 #include "emulator/hfp/hfp.h"
 
 #include <cmath>
@@ -79,15 +81,18 @@ std::vector<int> rows_in_use(const UpicArray& upic) {
 }
 
 void delete_flesh_point(UpicArray& upic, int row) {
+    const Entry called(upic.area(), Group::upic_ops);
     upic.delete_point(row);
 }
 
 int insert_point(UpicArray& upic, int row, double x, double y, bool beam_on) {
+    const Entry called(upic.area(), Group::upic_ops);
     return upic.insert_point(
         row, UpicPoint{.x = x, .y = y, .intensity = static_cast<std::int16_t>(beam_on ? 1 : 0)});
 }
 
 void move_point(UpicArray& upic, int row, double x, double y) {
+    const Entry called(upic.area(), Group::upic_ops);
     const UpicPoint old = upic.point(row);
     upic.set_point(row, UpicPoint{.x = x, .y = y, .intensity = old.intensity});
     // The typed point: two rounded E values stored into the row.
@@ -96,10 +101,12 @@ void move_point(UpicArray& upic, int row, double x, double y) {
 }
 
 int add_hinge(UpicArray& upic, double x, double y) {
+    const Entry called(upic.area(), Group::upic_ops);
     return upic.add_hinge(UpicPoint{.x = x, .y = y, .intensity = 0});
 }
 
 void set_hinges_visible(UpicArray& upic, bool visible) {
+    const Entry called(upic.area(), Group::upic_ops);
     const int hu = upic.hinges_used();
     const auto intensity = static_cast<std::int16_t>(visible ? 1 : 0);
     for (int r = 2; r <= hu + 1; ++r) {
@@ -138,6 +145,7 @@ std::pair<int, int> skeleton_reference(const UpicArray& upic) {
 }
 
 double skeleton_angle(const UpicArray& upic) {
+    const Entry called(upic.area(), Group::upic_ops);
     const auto [from, to] = skeleton_reference(upic);
     const UpicPoint p = upic.point(from);
     const UpicPoint q = upic.point(to);
@@ -145,6 +153,7 @@ double skeleton_angle(const UpicArray& upic) {
 }
 
 void transform(UpicArray& upic, const Affine& map, geometry::PointLoop loop) {
+    const Entry called(upic.area(), Group::upic_ops);
     const std::vector<int> rows = rows_in_use(upic);
     std::vector<UpicPoint> moved;
     moved.reserve(rows.size());
@@ -167,15 +176,18 @@ void transform(UpicArray& upic, const Affine& map, geometry::PointLoop loop) {
 }
 
 void rotate(UpicArray& upic, double degrees, double cx, double cy) {
+    const Entry called(upic.area(), Group::upic_ops);
     const geometry::SinCos sc = geometry::fortran_sin_cos(upic.area().supervisor(), degrees);
     transform(upic, Affine::rotation(sc, cx, cy), geometry::PointLoop::transform_in_place);
 }
 
 void translate(UpicArray& upic, double dx, double dy) {
+    const Entry called(upic.area(), Group::upic_ops);
     transform(upic, Affine::translation(dx, dy), geometry::PointLoop::translate_in_place);
 }
 
 void scale(UpicArray& upic, double factor, double cx, double cy) {
+    const Entry called(upic.area(), Group::upic_ops);
     if (!(factor > 0.0)) {
         throw ArrayError(what(upic) + ": scale factor " + std::to_string(factor) +
                          " is not above 0");

@@ -8,6 +8,8 @@
 // Everything is checked before the first library write.
 #include "animsys/sequence/convert.h"
 
+#include "animsys/core/routines.h"
+
 #include "animsys/core/frame_set.h"
 #include "animsys/sequence/sequence_frames_internal.h"
 #include "animsys/sequence/sequence_kinds.h"
@@ -465,6 +467,7 @@ void move_references(Libraries& libraries, Conversion& c, const SequenceEntry& m
 
 Conversion convert_to_primary(ArrayArea& area, Libraries& libraries, std::string_view sequence,
                               std::string_view frame_set, InbetweenMethod method) {
+    const Entry called(area, Group::measure);
     emu::Supervisor& sup = area.supervisor();
     const emu::Ticks t0 = sup.now();
     const emu::Ticks cpu0 = sup.cpu().total_ns();

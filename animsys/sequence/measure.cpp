@@ -1,6 +1,8 @@
 // R-Q5, measuring an angle table from a sequence's frames; see measure.h.
 #include "animsys/sequence/measure.h"
 
+#include "animsys/core/routines.h"
+
 #include "animsys/picture/spic_ops.h"
 #include "animsys/picture/upic_ops.h"
 #include "animsys/sequence/sequence_frames.h"
@@ -29,6 +31,7 @@ double normalised(double degrees) {
 AngleTable measure_angle_table(ArrayArea& area, Libraries& libraries, std::string_view sequence,
                                const SpicArray& base, std::string_view table_name,
                                const std::vector<int>& frames, const AngleTable* states) {
+    const Entry called(area, Group::measure);
     SequenceFrames seq(area, libraries, sequence);
     std::vector<int> columns = frames;
     if (columns.empty()) {

@@ -1,6 +1,8 @@
 // Motion mapping by sub-picture names; see motion_mapping.h.
 #include "animsys/sequence/motion_mapping.h"
 
+#include "animsys/core/routines.h"
+
 #include "animsys/core/angle_table.h"
 #include "animsys/core/sequence_table.h"
 #include "animsys/core/spic_array.h"
@@ -165,6 +167,7 @@ void file_mapping(Libraries& libraries, const MotionMapping& m, const SequenceEn
 
 MotionMapping map_motion(ArrayArea& area, Libraries& libraries, std::string_view source,
                          std::string_view target_spic, std::string_view new_name) {
+    const Entry called(area, Group::mapping);
     MotionMapping m;
     m.source = std::string(source);
     m.target_spic = std::string(target_spic);

@@ -6,6 +6,8 @@
 // its descriptor (sequence_kinds.h), the structural edit sequence_frames_structural.cpp.
 #include "animsys/sequence/sequence_frames.h"
 
+#include "animsys/core/routines.h"
+
 #include "animsys/picture/inbetween.h"
 #include "animsys/picture/spic_ops.h"
 #include "animsys/picture/upic_ops.h"
@@ -643,6 +645,7 @@ const SequenceKind& kind_of(SequenceCode code) {
 SequenceFrames::SequenceFrames(ArrayArea& area, Libraries& libraries, std::string_view sequence,
                                InbetweenMethod method)
     : m_state(std::make_unique<State>(area, libraries, method)) {
+    const Entry called(area, Group::sequence);
     try {
         (void)c6_name(sequence);
     } catch (const ArrayError& e) {
@@ -673,6 +676,7 @@ bool SequenceFrames::structured() const {
 }
 
 SequenceFrame SequenceFrames::frame(int k, std::string_view picture_name) {
+    const Entry called(m_state->area, Group::sequence);
     State& s = *m_state;
     const seq::Node& top = *s.nodes[0];
     const std::string at = top.where() + ", FRAME " + std::to_string(k);

@@ -15,7 +15,7 @@ namespace {
 // The LIST segment: 768 bytes of code (the stand-in) followed by its data areas. The offsets
 // are the program's own layout (reconstructed: a listing program of this kind assembles to well
 // under 1K on a 360).
-constexpr std::uint32_t segment_bytes = 1'152;
+constexpr std::uint32_t segment_bytes = 1'152; // 768 of code, then its data areas
 constexpr std::uint32_t card_buffer_0 = 768;
 constexpr std::uint32_t card_buffer_1 = 848;
 constexpr std::uint32_t number_field = 928; // "  0001  "
@@ -160,9 +160,11 @@ ListJobReport run_list_job(Installation& m, const std::vector<dev::CardImage>& d
 
     OverlaySupervisor& overlays = m.overlays();
     const auto declared = overlays.find("LIST");
-    const SegmentId segment = declared ? *declared : overlays.declare("LIST", segment_bytes);
+    const SegmentId segment =
+        declared ? *declared
+                 : overlays.declare("LIST", card_buffer_0, segment_bytes - card_buffer_0);
     report.segment_load_ns = overlays.enter(segment);
-    const std::uint32_t base = overlays.overlay_origin();
+    const std::uint32_t base = overlays.place(segment).origin;
 
     Ticks before = s.now();
     s.write_console("M44 LIST JOB STARTED: " + deck_name + ", " + std::to_string(deck.size()) +

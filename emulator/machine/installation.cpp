@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <map>
 
 namespace emu {
@@ -109,6 +110,14 @@ std::vector<std::string> InstallationConfig::validate() const {
                            " bytes leaves no array area in " + std::to_string(storage_bytes) +
                            " bytes of storage");
     }
+    // The root's room in the resident region is known once the supervisor has its areas; the
+    // Installation checks it then (OverlaySupervisor::install).
+    if (!overlay_structure.empty()) {
+        for (const std::string& problem : overlay_structure.problems(
+                 overlay_bytes, std::numeric_limits<std::uint32_t>::max())) {
+            problems.push_back(problem);
+        }
+    }
     return problems;
 }
 
@@ -160,10 +169,14 @@ Installation::Installation(const InstallationConfig& config, const HostBindings&
     m_supervisor = std::make_unique<Supervisor>(
         m_storage, m_loop, channels, m_cost_model,
         SupervisorConfig{.console = a.console, .resident_bytes = config.resident_bytes});
-    m_segment_library = std::make_unique<CardSegmentLibrary>(*m_supervisor, *m_reader, a.reader,
-                                                             config.overlay_bytes);
+    m_segment_library = std::make_unique<CardSegmentLibrary>(
+        *m_supervisor, *m_reader, a.reader,
+        std::max(config.overlay_bytes, config.overlay_structure.root.bytes()));
     m_overlays = std::make_unique<OverlaySupervisor>(*m_supervisor, *m_segment_library,
                                                      config.overlay_bytes);
+    if (!config.overlay_structure.empty()) {
+        m_overlays->install(config.overlay_structure);
+    }
     const std::uint32_t arrays_origin = m_overlays->overlay_origin() + m_overlays->overlay_bytes();
     m_supervisor->core_map().add(CoreArea{.name = "array area",
                                           .kind = CoreAreaKind::arrays,

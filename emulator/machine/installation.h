@@ -50,6 +50,9 @@ struct InstallationConfig {
     dev::Plotter835Config plotter{};
     std::uint32_t resident_bytes = 24'576;
     std::uint32_t overlay_bytes = 16'384;
+    // The program link-edited for this installation (the animation system's, docs/overlays.md);
+    // empty for a bare machine. One that cannot fit the overlay area is refused here.
+    OverlayStructure overlay_structure{};
 
     // Every problem with the configuration, each a sentence naming the field; empty when the
     // configuration is good.

@@ -63,6 +63,7 @@ CoreStorage::CoreStorage(std::uint32_t size_bytes) {
     }
     m_bytes.assign(size_bytes, 0);
     m_keys.assign(size_bytes / protection_block_bytes, 0);
+    m_stamps.assign(size_bytes / protection_block_bytes, 0);
 }
 
 void CoreStorage::check(std::uint32_t address, std::uint32_t length,
@@ -137,12 +138,14 @@ void CoreStorage::load_bytes(std::uint32_t address, std::span<std::uint8_t> out)
 void CoreStorage::store_u8(std::uint32_t address, std::uint8_t value, std::uint8_t key) {
     check(address, 1, 1);
     check_store(address, 1, key);
+    stamp(address, 1);
     m_bytes[address] = value;
 }
 
 void CoreStorage::store_u16(std::uint32_t address, std::uint16_t value, std::uint8_t key) {
     check(address, 2, 2);
     check_store(address, 2, key);
+    stamp(address, 2);
     m_bytes[address] = static_cast<std::uint8_t>(value >> 8);
     m_bytes[address + 1] = static_cast<std::uint8_t>(value);
 }
@@ -150,6 +153,7 @@ void CoreStorage::store_u16(std::uint32_t address, std::uint16_t value, std::uin
 void CoreStorage::store_u32(std::uint32_t address, std::uint32_t value, std::uint8_t key) {
     check(address, 4, 4);
     check_store(address, 4, key);
+    stamp(address, 4);
     for (std::uint32_t i = 0; i < 4; ++i) {
         m_bytes[address + i] = static_cast<std::uint8_t>(value >> (8 * (3 - i)));
     }
@@ -158,6 +162,7 @@ void CoreStorage::store_u32(std::uint32_t address, std::uint32_t value, std::uin
 void CoreStorage::store_u64(std::uint32_t address, std::uint64_t value, std::uint8_t key) {
     check(address, 8, 8);
     check_store(address, 8, key);
+    stamp(address, 8);
     for (std::uint32_t i = 0; i < 8; ++i) {
         m_bytes[address + i] = static_cast<std::uint8_t>(value >> (8 * (7 - i)));
     }
@@ -168,6 +173,7 @@ void CoreStorage::store_bytes(std::uint32_t address, std::span<const std::uint8_
     const auto length = static_cast<std::uint32_t>(bytes.size());
     check(address, length, 1);
     check_store(address, length, key);
+    stamp(address, length);
     std::copy(bytes.begin(), bytes.end(), m_bytes.begin() + address);
 }
 
@@ -175,6 +181,7 @@ void CoreStorage::fill(std::uint32_t address, std::uint32_t length, std::uint8_t
                        std::uint8_t key) {
     check(address, length, 1);
     check_store(address, length, key);
+    stamp(address, length);
     std::fill_n(m_bytes.begin() + address, length, value);
 }
 
@@ -190,6 +197,32 @@ void CoreStorage::set_key(std::uint32_t address, std::uint8_t key) {
                           hex_address(address) + ": keys are 0 to 15");
     }
     m_keys[address / protection_block_bytes] = key;
+}
+
+void CoreStorage::stamp(std::uint32_t address, std::uint32_t length) {
+    if (length == 0) {
+        return;
+    }
+    ++m_store_count;
+    for (std::uint32_t block = address / protection_block_bytes;
+         block <= (address + length - 1) / protection_block_bytes; ++block) {
+        m_stamps[block] = m_store_count;
+    }
+}
+
+bool CoreStorage::stored_since(std::uint32_t address, std::uint32_t length,
+                               std::uint64_t since) const {
+    check(address, length, 1);
+    if (length == 0) {
+        return false;
+    }
+    for (std::uint32_t block = address / protection_block_bytes;
+         block <= (address + length - 1) / protection_block_bytes; ++block) {
+        if (m_stamps[block] > since) {
+            return true;
+        }
+    }
+    return false;
 }
 
 std::uint8_t CoreStorage::key_of(std::uint32_t address) const {
@@ -208,6 +241,11 @@ void CoreStorage::serialize(StateArchive& archive) {
     archive.io(m_bytes);
     archive.io(m_keys);
     archive.io(m_protection);
+    if (archive.loading()) {
+        // Every block counts as stored into: what was verified before the load is not known.
+        ++m_store_count;
+        std::fill(m_stamps.begin(), m_stamps.end(), m_store_count);
+    }
 }
 
 } // namespace emu

@@ -55,15 +55,24 @@ public:
     // True when a store with access_key may change the byte at address.
     bool store_permitted(std::uint32_t address, std::uint8_t access_key) const;
 
+    // A host-side meter, not a 360 facility: every store advances a count and stamps the
+    // 2,048-byte blocks it touched, so a checker (the overlay supervisor verifying a segment's
+    // code) can tell cheaply whether anything was stored into a range since it last looked.
+    std::uint64_t store_count() const { return m_store_count; }
+    bool stored_since(std::uint32_t address, std::uint32_t length, std::uint64_t since) const;
+
     void serialize(StateArchive& archive);
 
 private:
+    void stamp(std::uint32_t address, std::uint32_t length);
     void check(std::uint32_t address, std::uint32_t length, std::uint32_t alignment) const;
     void check_store(std::uint32_t address, std::uint32_t length, std::uint8_t key) const;
 
     std::vector<std::uint8_t> m_bytes;
     std::vector<std::uint8_t> m_keys;
     bool m_protection = false;
+    std::vector<std::uint64_t> m_stamps; // per block: the store count of its last store
+    std::uint64_t m_store_count = 0;
 };
 
 } // namespace emu

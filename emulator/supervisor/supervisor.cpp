@@ -140,6 +140,13 @@ std::uint32_t Supervisor::allocate_resident(const std::string& name, std::uint32
     return at;
 }
 
+OverlaySupervisor& Supervisor::overlays() const {
+    if (m_overlays == nullptr) {
+        throw std::logic_error("supervisor: no overlay supervisor gates the program's routines");
+    }
+    return *m_overlays;
+}
+
 Ticks Supervisor::charge(Op op, std::uint64_t count) {
     const Ticks ns = m_cpu.charge(op, count);
     m_loop.run_until(m_loop.now() + ns);

@@ -23,6 +23,8 @@
 
 namespace emu {
 
+class OverlaySupervisor; // emulator/supervisor/overlay_supervisor.h
+
 // Fixed locations of the 360 used by the supervisor (Principles of Operation, "Permanent
 // Storage Assignment").
 inline constexpr std::uint32_t external_old_psw_location = 24; // X'18'
@@ -97,6 +99,13 @@ public:
     // larger length than before is a ConfigError). Throws ConfigError when the region is full.
     std::uint32_t allocate_resident(const std::string& name, std::uint32_t length,
                                     std::uint32_t alignment = 8);
+    // The bytes of the resident region not yet given to a work area.
+    std::uint32_t resident_room() const { return m_config.resident_bytes - m_resident_next; }
+
+    // The overlay supervisor that gates the program's routines (it registers itself); throws
+    // std::logic_error when there is none.
+    OverlaySupervisor& overlays() const;
+    void set_overlays(OverlaySupervisor* overlays) { m_overlays = overlays; }
 
     // I/O: start a channel program already in storage, then wait for it to end (channel end
     // and device end). A unit check is followed by a sense command, whose bytes are returned.
@@ -150,6 +159,7 @@ private:
 
     CoreStorage& m_storage;
     EventLoop& m_loop;
+    OverlaySupervisor* m_overlays = nullptr;
     std::vector<Channel*> m_channels;
     CpuAccount m_cpu;
     SupervisorConfig m_config;
