@@ -16,6 +16,36 @@ constexpr std::size_t slot(IndexId index) {
     return static_cast<std::size_t>(index) - 1;
 }
 
+// A 32-byte row of an index (or the control row) in core, field by field through the charged
+// view: L and LH of NAME, LH and L of NAME2, IC of KIND and FLAGS, LH of REFS, L of ADDR, LEN
+// and the two words of the index-specific bytes (docs/cost-model.md, "Charged core access").
+std::array<std::uint8_t, index_row_bytes> row_image(emu::ChargedCore& core, std::uint32_t at) {
+    std::array<std::uint8_t, index_row_bytes> out{};
+    const std::span<std::uint8_t> s(out);
+    put_f(s.subspan(0), core.load_u32(at));
+    put_h(s.subspan(4), core.load_u16(at + 4));
+    put_h(s.subspan(6), core.load_u16(at + 6));
+    put_f(s.subspan(8), core.load_u32(at + 8));
+    out[12] = core.load_u8(at + 12);
+    out[13] = core.load_u8(at + 13);
+    put_h(s.subspan(14), core.load_u16(at + 14));
+    for (const std::uint32_t word : {16U, 20U, 24U, 28U}) {
+        put_f(s.subspan(word), core.load_u32(at + word));
+    }
+    return out;
+}
+
+// check_item's instructions (docs/cost-model.md, "Charged by hand"): the ADDR field split (LH of
+// the block, LH of the offset), the offset against 3520 and the block against the dataset's
+// count (CH, C), LEN tested (L, LTR), the position (MH by 3520 of the block, AR of the offset,
+// AR of LEN) against the dataset's bytes (CR), each compare's BC not taken.
+constexpr std::array<emu::OpCount, 9> check_item_profile{
+    emu::OpCount{emu::Op::LH, 2},          emu::OpCount{emu::Op::CH, 1},
+    emu::OpCount{emu::Op::C, 1},           emu::OpCount{emu::Op::L, 1},
+    emu::OpCount{emu::Op::LTR, 1},         emu::OpCount{emu::Op::MH, 1},
+    emu::OpCount{emu::Op::AR, 2},          emu::OpCount{emu::Op::CR, 1},
+    emu::OpCount{emu::Op::BC_not_taken, 4}};
+
 const emu::dasd::DatasetAttributes item_attributes{.dsorg = emu::dasd::dsorg_ps,
                                                    .recfm = emu::dasd::recfm_f,
                                                    .lrecl = block_bytes,
@@ -78,7 +108,12 @@ ItemInUseError::ItemInUseError(const ItemRef& item, std::vector<ItemRef> dependa
       m_dependants(std::move(dependants)) {}
 
 Libraries::Libraries(emu::SystemServices& installation, emu::DatasetServices& services, int drive)
-    : m_installation(installation), m_services(services), m_drive(drive) {}
+    : m_installation(installation), m_services(services), m_drive(drive),
+      m_core(installation.supervisor()),
+      // A work area of the resident program, fixed at link-edit (layouts.md section 12, "The
+      // index buffer"): every Libraries of the job shares it, one search at a time.
+      m_index_buffer(
+          installation.supervisor().allocate_resident("ANIM index buffer", block_bytes)) {}
 
 Libraries::~Libraries() {
     close();
@@ -192,57 +227,62 @@ emu::DatasetHandle Libraries::handle(LibraryId library) const {
 
 // --- the indexes ---------------------------------------------------------------------------
 
-Bytes Libraries::read_table_block(emu::DatasetHandle h, std::uint32_t block) {
+void Libraries::read_table_block(emu::DatasetHandle h, std::uint32_t block) {
     ++m_counters.index_blocks_read;
-    return m_services.read_block(h, block);
+    (void)m_services.read_into(h, block, block_bytes, m_index_buffer);
 }
 
 void Libraries::patch_table(emu::DatasetHandle h, std::uint32_t block,
                             std::span<const Patch> patches) {
-    // Always on a fresh copy of the block, so that no change made since it was last read is
-    // written back over.
-    Bytes bytes = block < m_services.blocks(h) ? read_table_block(h, block) : Bytes(block_bytes, 0);
-    for (const Patch& patch : patches) {
-        std::copy(patch.row.begin(), patch.row.end(), bytes.begin() + patch.offset);
+    // Always on a fresh copy of the block in the buffer, so that no change made since it was
+    // last read is written back over; a new block starts cleared.
+    const bool exists = block < m_services.blocks(h);
+    if (exists) {
+        read_table_block(h, block);
+    } else {
+        m_core.fill(m_index_buffer, block_bytes, 0);
     }
+    for (const Patch& patch : patches) {
+        m_core.store_bytes(m_index_buffer + patch.offset, patch.row);
+    }
+    const auto image = m_core.storage().view(m_index_buffer, block_bytes);
+    const Bytes bytes(image.begin(), image.end());
     ++m_counters.index_blocks_written;
-    if (block < m_services.blocks(h)) {
+    if (exists) {
         m_services.write_block(h, block, bytes);
     } else {
         m_services.append_block(h, bytes);
     }
 }
 
-void Libraries::walk_rows(emu::DatasetHandle h, const ControlRow& control, Bytes block0,
-                          const RowVisit& visit) {
-    Bytes block = std::move(block0);
+void Libraries::walk_rows(emu::DatasetHandle h, const ControlRow& control, const RowVisit& visit) {
     std::uint32_t in_hand = 0;
     for (std::uint32_t r = 1; r < control.rows; ++r) {
         if (r / rows_per_block != in_hand) {
             in_hand = r / rows_per_block;
-            block = read_table_block(h, in_hand);
+            read_table_block(h, in_hand);
         }
-        if (!visit(
-                std::span(block).subspan((r % rows_per_block) * index_row_bytes, index_row_bytes),
-                r)) {
+        m_core.loop_pass();
+        if (!visit(m_index_buffer + (r % rows_per_block) * index_row_bytes, r)) {
             return;
         }
     }
 }
 
+IndexRow Libraries::decode_row_at(std::uint32_t address, std::uint32_t row) {
+    return decode_index_row(row_image(m_core, address), row);
+}
+
 ControlRow Libraries::read_control(emu::DatasetHandle h, const std::string& dsname,
-                                   const std::string& short_name, Bytes* block0) {
-    Bytes block = read_table_block(h, 0);
-    ControlRow control = decode_control_row(block, dsname, short_name);
+                                   const std::string& short_name) {
+    read_table_block(h, 0);
+    ControlRow control = decode_control_row(row_image(m_core, m_index_buffer), dsname, short_name);
     const std::uint32_t blocks = m_services.blocks(h);
     if (control.rows > blocks * rows_per_block) {
         throw emu::InputError(dsname + " block 0 row 0: rows field " +
                               std::to_string(control.rows) + " is past the index's " +
                               std::to_string(blocks) + " blocks (" +
                               std::to_string(blocks * rows_per_block) + " rows)");
-    }
-    if (block0 != nullptr) {
-        *block0 = std::move(block);
     }
     return control;
 }
@@ -275,21 +315,31 @@ Libraries::Search Libraries::search(IndexId index, const std::string& name,
     const std::string dsname = index_dsname(index);
     const auto n1 = field_name(name, dsname, "NAME");
     const auto n2 = field_name(name2, dsname, "NAME2");
+    // The twelve bytes of NAME and NAME2 in four registers: C of bytes 0-3, CH of 4-5 and 6-7,
+    // C of 8-11, each with its BC; then TM of FLAGS for a free row. A never-written row (NAME
+    // X'00') fails the first compare, as a name is never X'00' (c6_name).
+    const std::array<std::uint8_t, 12> key = [&] {
+        std::array<std::uint8_t, 12> k{};
+        std::copy(n1.begin(), n1.end(), k.begin());
+        std::copy(n2.begin(), n2.end(), k.begin() + 6);
+        return k;
+    }();
+    const std::uint32_t w0 = get_f(std::span(key).subspan(0));
+    const std::uint16_t h4 = get_h(std::span(key).subspan(4));
+    const std::uint16_t h6 = get_h(std::span(key).subspan(6));
+    const std::uint32_t w8 = get_f(std::span(key).subspan(8));
     Search out;
     const emu::DatasetHandle h = handle(index);
-    out.control = read_control(h, dsname, index_short_name(index), &out.block0);
-    walk_rows(h, out.control, out.block0,
-              [&](std::span<const std::uint8_t> bytes, std::uint32_t r) {
-                  if (row_unused(bytes) || (bytes[13] & row_free) != 0) {
-                      return true;
-                  }
-                  if (std::equal(n1.begin(), n1.end(), bytes.begin()) &&
-                      std::equal(n2.begin(), n2.end(), bytes.begin() + 6)) {
-                      out.found = decode_index_row(bytes, r);
-                      return false;
-                  }
-                  return true;
-              });
+    out.control = read_control(h, dsname, index_short_name(index));
+    walk_rows(h, out.control, [&](std::uint32_t at, std::uint32_t r) {
+        if (!m_core.equal_u32(at, w0) || !m_core.equal_u16(at + 4, h4) ||
+            !m_core.equal_u16(at + 6, h6) || !m_core.equal_u32(at + 8, w8) ||
+            m_core.any_bits(at + 13, row_free)) {
+            return true;
+        }
+        out.found = decode_row_at(at, r);
+        return false;
+    });
     return out;
 }
 
@@ -313,9 +363,8 @@ IndexRow Libraries::read_row(IndexId index, std::uint32_t row) {
                               " is past the index's " + std::to_string(m_services.blocks(h)) +
                               " blocks");
     }
-    const Bytes block = read_table_block(h, row / rows_per_block);
-    return decode_index_row(
-        std::span(block).subspan((row % rows_per_block) * index_row_bytes, index_row_bytes), row);
+    read_table_block(h, row / rows_per_block);
+    return decode_row_at(m_index_buffer + (row % rows_per_block) * index_row_bytes, row);
 }
 
 void Libraries::write_row(IndexId index, const IndexRow& row) {
@@ -366,17 +415,20 @@ std::optional<IndexRow> Libraries::find(IndexId index, const std::string& name,
 }
 
 ControlRow Libraries::control(IndexId index) {
-    return read_control(handle(index), index_dsname(index), index_short_name(index), nullptr);
+    return read_control(handle(index), index_dsname(index), index_short_name(index));
 }
 
 std::vector<IndexRow> Libraries::list(IndexId index) {
     const emu::DatasetHandle h = handle(index);
-    Bytes block;
-    const ControlRow c = read_control(h, index_dsname(index), index_short_name(index), &block);
+    const ControlRow c = read_control(h, index_dsname(index), index_short_name(index));
     std::vector<IndexRow> out;
-    walk_rows(h, c, std::move(block), [&](std::span<const std::uint8_t> bytes, std::uint32_t r) {
-        if (!row_unused(bytes) && (bytes[13] & row_free) == 0) {
-            out.push_back(decode_index_row(bytes, r));
+    walk_rows(h, c, [&](std::uint32_t at, std::uint32_t r) {
+        // A never-written row: NAME X'00' (C of the first word with zero, then CH of the rest).
+        if (m_core.equal_u32(at, 0) && m_core.equal_u16(at + 4, 0)) {
+            return true;
+        }
+        if (!m_core.any_bits(at + 13, row_free)) {
+            out.push_back(decode_row_at(at, r));
         }
         return true;
     });
@@ -435,7 +487,8 @@ std::uint32_t Libraries::library_blocks(LibraryId library) const {
 }
 
 void Libraries::check_item(IndexId index, const IndexRow& row, LibraryId library,
-                           std::uint32_t addr, std::uint32_t len) const {
+                           std::uint32_t addr, std::uint32_t len) {
+    m_installation.supervisor().charge(check_item_profile);
     const std::string where = row_where(index, row) + ": ";
     const std::string dsname = library_dsname(library);
     const LibraryAddress at = LibraryAddress::of(addr);
@@ -594,14 +647,15 @@ IndexRow Libraries::store(const StoreRequest& request, const Bytes& item) {
     return row;
 }
 
-Bytes Libraries::fetch(IndexId index, const std::string& name, const std::string& name2) {
+IndexRow Libraries::item_row(IndexId index, const std::string& name, const std::string& name2,
+                             IndexId& item_index) {
     const std::string dsname = index_dsname(index);
     if (index == IndexId::seq || index == IndexId::scn) {
         throw emu::InputError(dsname + ": sequences and scenes are read by fetch_sequence and "
                                        "fetch_scene");
     }
     IndexRow row = require(ItemRef{index, name, name2});
-    IndexId item_index = index;
+    item_index = index;
     if (index == IndexId::seqfs) {
         // A frame set: the row of its item in the picture index, read directly by number.
         item_index = row.kind == 0x02 ? IndexId::spic : IndexId::upic;
@@ -619,9 +673,35 @@ Bytes Libraries::fetch(IndexId index, const std::string& name, const std::string
             (row.addr >> 16 < 10 ? "0" : "") + std::to_string(row.addr >> 16) + " (FILE " +
             std::to_string(row.addr & 0xFFFF) + ") ONLY: READ IT BACK FROM TAPE FIRST");
     }
-    const LibraryId library = library_of(item_index, row.kind);
-    check_item(item_index, row, library, row.addr, row.len);
-    return read_stream(library, LibraryAddress::of(row.addr), row.len);
+    check_item(item_index, row, library_of(item_index, row.kind), row.addr, row.len);
+    return row;
+}
+
+Bytes Libraries::fetch(IndexId index, const std::string& name, const std::string& name2) {
+    IndexId item_index = index;
+    const IndexRow row = item_row(index, name, name2, item_index);
+    return read_stream(library_of(item_index, row.kind), LibraryAddress::of(row.addr), row.len);
+}
+
+Bytes Libraries::fetch_part(IndexId index, const std::string& name, std::uint32_t offset,
+                            std::uint32_t length, const std::string& name2) {
+    IndexId item_index = index;
+    const IndexRow row = item_row(index, name, name2, item_index);
+    if (length == 0 || offset > row.len || length > row.len - offset) {
+        throw emu::InputError(row_where(item_index, row) + ": " + std::to_string(length) +
+                              " bytes from offset " + std::to_string(offset) +
+                              " are not inside the item's LEN " + std::to_string(row.len));
+    }
+    // The part's address: ADDR moved on by the offset (A, then the division by 3520 into block
+    // and offset: SRDA, D).
+    const std::array<emu::OpCount, 3> address_ops{
+        emu::OpCount{emu::Op::A, 1}, emu::OpCount{emu::Op::SRDA, 1}, emu::OpCount{emu::Op::D, 1}};
+    m_installation.supervisor().charge(address_ops);
+    const std::uint64_t at = LibraryAddress::of(row.addr).position() + offset;
+    return read_stream(library_of(item_index, row.kind),
+                       LibraryAddress{static_cast<std::uint16_t>(at / block_bytes),
+                                      static_cast<std::uint16_t>(at % block_bytes)},
+                       length);
 }
 
 // --- sequences (section 5; R-Q2) -------------------------------------------------------------

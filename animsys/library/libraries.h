@@ -5,13 +5,17 @@
 // Byte layouts: docs/layouts.md sections 11 and 12. Every byte goes through the supervisor's
 // dataset services (channel programs to the 2314, emulated time) or, for tapes, through
 // channel programs to a 2401 (IBM standard labels, IBM OS Tape Labels GC28-6680). Nothing of
-// a library is kept on the host between calls: each call reads what it needs.
+// a library is kept on the host between calls: each call reads what it needs. An index block is
+// read by channel program into the index buffer in the resident region (layouts.md section 12,
+// "The index buffer") and searched and decoded there through the charged view of core
+// (emu::ChargedCore), so every row looked at is charged on the Model 44 cost model.
 #pragma once
 
 #include "animsys/library/index_rows.h"
 #include "emulator/core/error.h"
 #include "emulator/datasets/dataset_services.h"
 #include "emulator/services/system_services.h"
+#include "emulator/supervisor/charged_core.h"
 
 #include <array>
 #include <cstdint>
@@ -107,6 +111,11 @@ public:
     // One index search (a block at a time), then only the blocks the item touches (R-Q2). A
     // frame set (SEQFS) is followed to its picture-index row.
     Bytes fetch(IndexId index, const std::string& name, const std::string& name2 = {});
+    // R-Q2: `length` bytes from `offset` of the item (a frame of a frame set): the index search,
+    // then only the library blocks those bytes touch. emu::InputError when they are not inside
+    // the item's LEN.
+    Bytes fetch_part(IndexId index, const std::string& name, std::uint32_t offset,
+                     std::uint32_t length, const std::string& name2 = {});
     std::optional<IndexRow> find(IndexId index, const std::string& name,
                                  const std::string& name2 = {});
     // Every row in use, in row order (for `m44 lib ls`).
@@ -156,11 +165,12 @@ public:
     IndexRow read_from_tape(const ItemRef& item, int tape_drive);
 
     const LibraryCounters& counters() const { return m_counters; }
+    // Where an index block is read into (3520 bytes in the resident region).
+    std::uint32_t index_buffer() const { return m_index_buffer; }
 
 private:
     struct Search {
         ControlRow control;
-        Bytes block0;
         std::optional<IndexRow> found;
     };
     // A row image to put at a byte offset of a block.
@@ -172,16 +182,20 @@ private:
     emu::DatasetHandle handle(LibraryId library) const;
     emu::DatasetHandle handle(IndexId index) const;
 
-    // FB 32/3520 tables with a control row: the indexes and ANIM.XREF.
-    Bytes read_table_block(emu::DatasetHandle h, std::uint32_t block);
+    // FB 32/3520 tables with a control row: the indexes and ANIM.XREF. A block is read into
+    // the index buffer in core.
+    void read_table_block(emu::DatasetHandle h, std::uint32_t block);
     void patch_table(emu::DatasetHandle h, std::uint32_t block, std::span<const Patch> patches);
+    // Reads block 0 into the index buffer and decodes its control row (charged).
     ControlRow read_control(emu::DatasetHandle h, const std::string& dsname,
-                            const std::string& short_name, Bytes* block0);
-    // Visits rows 1 to control.rows - 1 in order, reading each block as the walk enters it
-    // (block 0 is given, read with the control row); stops when `visit` returns false.
-    using RowVisit = std::function<bool(std::span<const std::uint8_t> bytes, std::uint32_t row)>;
-    void walk_rows(emu::DatasetHandle h, const ControlRow& control, Bytes block0,
-                   const RowVisit& visit);
+                            const std::string& short_name);
+    // Visits rows 1 to control.rows - 1 in order, at their address in the index buffer, reading
+    // each block as the walk enters it (block 0 is in the buffer, read with the control row just
+    // before); stops when `visit` returns false. Each pass is charged its BXLE.
+    using RowVisit = std::function<bool(std::uint32_t address, std::uint32_t row)>;
+    void walk_rows(emu::DatasetHandle h, const ControlRow& control, const RowVisit& visit);
+    // A row of the index buffer decoded through the charged view.
+    IndexRow decode_row_at(std::uint32_t address, std::uint32_t row);
     std::uint32_t append_row(emu::DatasetHandle h, ControlRow& control,
                              const std::array<std::uint8_t, index_row_bytes>& image);
     Search search(IndexId index, const std::string& name, const std::string& name2);
@@ -201,7 +215,10 @@ private:
     std::uint32_t library_blocks(LibraryId library) const;
     static std::uint32_t& high_water(ControlRow& control, IndexId index, LibraryId library);
     void check_item(IndexId index, const IndexRow& row, LibraryId library, std::uint32_t addr,
-                    std::uint32_t len) const;
+                    std::uint32_t len);
+    // The frame-set row followed to its item's row (fetch and fetch_part).
+    IndexRow item_row(IndexId index, const std::string& name, const std::string& name2,
+                      IndexId& item_index);
     Bytes read_library_block(LibraryId library, std::uint32_t block);
     Bytes read_stream(LibraryId library, LibraryAddress at, std::uint32_t len);
     void write_stream(LibraryId library, LibraryAddress at, const Bytes& bytes);
@@ -211,6 +228,8 @@ private:
 
     // References (library_references.cpp).
     std::vector<XrefRow> xref_rows();
+    // Charges one compare of two items' index codes and names, as held in the program's fields.
+    void charge_item_compare();
     void put_xref_row(const XrefRow& row, std::optional<std::uint32_t> reuse);
     void change_refs(const ItemRef& item, int delta);
 
@@ -228,6 +247,8 @@ private:
     emu::SystemServices& m_installation;
     emu::DatasetServices& m_services;
     int m_drive;
+    emu::ChargedCore m_core;
+    std::uint32_t m_index_buffer = 0; // in the resident region, for the index blocks
     std::array<std::optional<emu::DatasetHandle>, 8> m_indexes{};
     std::array<std::optional<emu::DatasetHandle>, library_count> m_libraries{};
     std::uint32_t m_tape_buffer = 0; // in the resident region, for the tape channel programs

@@ -13,12 +13,17 @@ namespace anim {
 
 std::vector<XrefRow> Libraries::xref_rows() {
     const emu::DatasetHandle h = handle(LibraryId::xref);
-    Bytes block;
-    const ControlRow c = read_control(h, "ANIM.XREF", "XREF", &block);
+    const ControlRow c = read_control(h, "ANIM.XREF", "XREF");
     std::vector<XrefRow> out;
-    walk_rows(h, c, std::move(block), [&](std::span<const std::uint8_t> bytes, std::uint32_t r) {
-        if (bytes[0] == 0) {
-            return true; // never written
+    walk_rows(h, c, [&](std::uint32_t at, std::uint32_t r) {
+        // A never-written row: referee index X'00' (CLI and its BC).
+        if (m_core.equal_u8(at, 0)) {
+            return true;
+        }
+        // The row's fields are on byte boundaries only (index_rows.h), so IC a byte: bytes 0-26.
+        std::array<std::uint8_t, index_row_bytes> bytes{};
+        for (std::uint32_t i = 0; i < 27; ++i) {
+            bytes[i] = m_core.load_u8(at + i);
         }
         XrefRow row = decode_xref_row(bytes, r);
         if (bytes[0] > 8 || bytes[13] < 1 || bytes[13] > 8) {
@@ -31,6 +36,16 @@ std::vector<XrefRow> Libraries::xref_rows() {
     return out;
 }
 
+void Libraries::charge_item_compare() {
+    // An item (index code and the two C6 names, 13 bytes) against another, both in the program's
+    // fields on word boundaries: CLI of the code, C of the names' three words and CH of the last
+    // halfword, with their BCs (docs/cost-model.md, "Charged by hand").
+    static constexpr std::array<emu::OpCount, 4> compare{
+        emu::OpCount{emu::Op::CLI, 1}, emu::OpCount{emu::Op::C, 3}, emu::OpCount{emu::Op::CH, 1},
+        emu::OpCount{emu::Op::BC_not_taken, 5}};
+    m_installation.supervisor().charge(compare);
+}
+
 void Libraries::put_xref_row(const XrefRow& row, std::optional<std::uint32_t> reuse) {
     const emu::DatasetHandle h = handle(LibraryId::xref);
     if (reuse) {
@@ -38,7 +53,7 @@ void Libraries::put_xref_row(const XrefRow& row, std::optional<std::uint32_t> re
         patch_table(h, *reuse / rows_per_block, std::span(&patch, 1));
         return;
     }
-    ControlRow c = read_control(h, "ANIM.XREF", "XREF", nullptr);
+    ControlRow c = read_control(h, "ANIM.XREF", "XREF");
     append_row(h, c, encode_xref_row(row));
 }
 
@@ -50,6 +65,11 @@ void Libraries::change_refs(const ItemRef& item, int delta) {
                               std::to_string(row.refs) + " cannot change by " +
                               std::to_string(delta));
     }
+    // LH of REFS, AH of the change, CH against 0 and 32767 with their BCs, STH back.
+    static constexpr std::array<emu::OpCount, 5> count_ops{
+        emu::OpCount{emu::Op::LH, 1}, emu::OpCount{emu::Op::AH, 1}, emu::OpCount{emu::Op::CH, 2},
+        emu::OpCount{emu::Op::BC_not_taken, 2}, emu::OpCount{emu::Op::STH, 1}};
+    m_installation.supervisor().charge(count_ops);
     row.refs = static_cast<std::uint16_t>(refs);
     write_row(item.index, row);
 }
@@ -66,6 +86,7 @@ void Libraries::add_reference(const ItemRef& referee, const ItemRef& referrer,
     const std::vector<XrefRow> rows = xref_rows();
     std::optional<std::uint32_t> reuse;
     for (const XrefRow& row : rows) {
+        charge_item_compare();
         if ((row.flags & row_free) != 0) {
             reuse = reuse ? reuse : row.row;
         } else if (row.referee == referee && row.referrer == referrer) {
@@ -84,6 +105,7 @@ void Libraries::add_reference(const ItemRef& referee, const ItemRef& referrer,
 void Libraries::drop_reference(const ItemRef& referee, const ItemRef& referrer) {
     const std::vector<XrefRow> rows = xref_rows();
     const auto it = std::find_if(rows.begin(), rows.end(), [&](const XrefRow& row) {
+        charge_item_compare();
         return (row.flags & row_free) == 0 && row.referee == referee && row.referrer == referrer;
     });
     if (it == rows.end()) {
@@ -105,6 +127,7 @@ void Libraries::drop_reference(const ItemRef& referee, const ItemRef& referrer) 
 std::vector<ItemRef> Libraries::dependants(const ItemRef& item) {
     std::vector<ItemRef> out;
     for (const XrefRow& row : xref_rows()) {
+        charge_item_compare();
         if ((row.flags & row_free) == 0 && row.referee == item) {
             out.push_back(row.referrer);
         }
@@ -147,6 +170,7 @@ void Libraries::release_space(IndexId index, const IndexRow& row) {
 std::vector<ItemRef> Libraries::references_of(const ItemRef& item) {
     std::vector<ItemRef> out;
     for (const XrefRow& x : xref_rows()) {
+        charge_item_compare();
         if ((x.flags & row_free) == 0 && x.referrer == item) {
             out.push_back(x.referee);
         }
@@ -161,6 +185,7 @@ void Libraries::remove(const ItemRef& item) {
     }
     // What the item itself uses is let go first.
     for (const XrefRow& x : xref_rows()) {
+        charge_item_compare();
         if ((x.flags & row_free) == 0 && x.referrer == item) {
             drop_reference(x.referee, item);
         }
@@ -211,18 +236,26 @@ IndexRow Libraries::copy(const ItemRef& from, const std::string& name, const std
     case IndexId::seqfs:
         throw emu::InputError(row_where(from.index, row) +
                               ": a frame set is copied by copying its picture item");
-    default:
+    default: {
+        const Bytes item = fetch(from.index, from.name, from.name2);
+        // The item moved from the input buffer to the output buffer: the word loop when its
+        // place in both blocks is the same modulo four, a byte loop otherwise (no MVC).
         made = store(StoreRequest{.index = from.index,
                                   .kind = row.kind,
                                   .name = name,
                                   .name2 = name2,
                                   .specific = row.specific,
                                   .replace = Replace::no},
-                     fetch(from.index, from.name, from.name2));
+                     item);
+        m_core.charge_move(static_cast<std::uint32_t>(item.size()),
+                           LibraryAddress::of(row.addr).offset % 4 ==
+                               LibraryAddress::of(made.addr).offset % 4);
         break;
+    }
     }
     // The copy uses what the original uses (sharing, R-S10).
     for (const XrefRow& x : xref_rows()) {
+        charge_item_compare();
         if ((x.flags & row_free) == 0 && x.referrer == from) {
             add_reference(x.referee, to);
         }

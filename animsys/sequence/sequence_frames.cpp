@@ -412,9 +412,10 @@ Built State::frame_set_frame(const Node& node, int i, const std::string& name,
                              std::uint16_t frame) {
     const FrameSetInfo& fs = frame_sets[*node.frame_set];
     const FrameSetDirectory dir(area, fs.directory);
-    // Libraries::fetch reads the whole item; only frame i is taken from it.
-    const Bytes item = libraries.fetch(fs.structured ? IndexId::spic : IndexId::upic, fs.name);
-    const auto bytes = std::span(item).subspan(dir.frame_offset(i), dir.frame_length(i));
+    // R-Q2: only the library blocks that hold frame i are read.
+    const Bytes item = libraries.fetch_part(fs.structured ? IndexId::spic : IndexId::upic, fs.name,
+                                            dir.frame_offset(i), dir.frame_length(i));
+    const auto bytes = std::span(item);
     const std::string what = "FRAME SET " + fs.name + " FRAME " + std::to_string(i);
     Built b;
     b.picture = {.name = name, .frame = frame, .parts = {}};

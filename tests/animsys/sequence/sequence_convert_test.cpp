@@ -162,8 +162,10 @@ TEST_F(ConvertTest, RQ4SssOfRunBecomesSpssWithTheSameFrames) {
     EXPECT_EQ(c.own_trees, 0);
     // The conversion's emulated figures: 2.0 s of CPU computing the 19 frames, 9.9 s in all with
     // the pack's I/O, and the most core it held at once.
-    EXPECT_EQ(c.compute_cpu_ns, 1'964'708'460);
-    EXPECT_EQ(c.cpu_ns, 1'974'445'460);
+    // (The index searches and the filing's ANIM.XREF work are charged: 5.4 ms of the computing,
+    // 22.2 ms in all, overlapped with the pack's I/O.)
+    EXPECT_EQ(c.compute_cpu_ns, 1'970'141'710);
+    EXPECT_EQ(c.cpu_ns, 1'996'635'210);
     EXPECT_EQ(c.elapsed_ns, 9'870'139'290);
     EXPECT_EQ(c.core_peak, 35'576U);
     EXPECT_NE(c.text().find("19 FRAMES, 0 WITH A TREE OF THEIR OWN"), std::string::npos)
@@ -217,6 +219,47 @@ TEST_F(ConvertTest, RQ4SssOfRunBecomesSpssWithTheSameFrames) {
 
 // Layouts.md section 6, byte for byte: the directory and the shared tree (MAN's, its UPIC
 // nodes KIND X'03'), as the interpreter reads them into core, and frame 1's header.
+// R-Q2: a frame of a frame set reads only the library blocks that hold it ("only the needed row
+// ... is read into core, never the whole table"), not the whole item. The converted SR is 19
+// frames in SPIC.LIB; each frame is read as an index search (the frame set's item by name) and
+// then its own blocks.
+TEST_F(ConvertTest, RQ2AFrameOfAFrameSetReadsOnlyItsBlocks) {
+    store(SequenceEntry::sss("SR", "RUN", {.n0 = 5, .nf = 9, .nc = 2}, 1));
+    (void)convert_to_primary(area, lib, "SR");
+    const IndexRow item = *lib.find(IndexId::spic, "SR");
+    const LibraryAddress at = LibraryAddress::of(item.addr);
+    const std::uint64_t whole = (at.offset + item.len + 3'519) / 3'520;
+    SequenceFrames frames(area, lib, "SR");
+    ASSERT_EQ(frames.frame_count(), 19);
+    std::vector<std::uint64_t> blocks;
+    std::uint64_t total = 0;
+    for (int k = 1; k <= 19; ++k) {
+        const std::uint64_t before = lib.counters().library_blocks_read;
+        const SequenceFrame f = frames.frame(k, "TEST");
+        blocks.push_back(lib.counters().library_blocks_read - before);
+        total += blocks.back();
+        free_picture(area, f.picture);
+    }
+    // The item spans 8 blocks; a frame (about 1,270 bytes) lies in one block or across two.
+    EXPECT_EQ(item.len, 24'562U);
+    EXPECT_EQ(whole, 8U);
+    const std::vector<std::uint64_t> expected{1, 1, 2, 1, 2, 1, 1, 2, 1, 1,
+                                              2, 1, 1, 2, 1, 2, 1, 1, 2};
+    EXPECT_EQ(blocks, expected);
+    // The same from the item's directory (OFF(k), section 6): the blocks frame k's bytes touch.
+    const Bytes bytes = lib.fetch(IndexId::spic, "SR");
+    for (int k = 1; k <= 19; ++k) {
+        const auto off = [&](int j) {
+            return j > 19 ? item.len : get_f(std::span(bytes).subspan(4 + 4 * j));
+        };
+        const std::uint64_t first = at.position() + off(k);
+        const std::uint64_t last = at.position() + off(k + 1) - 1;
+        EXPECT_EQ(last / 3'520 - first / 3'520 + 1, expected[k - 1]) << k;
+    }
+    // 26 blocks for the 19 frames, where reading the whole item for each took 19 x 8 = 152.
+    EXPECT_EQ(total, 26U);
+}
+
 TEST_F(ConvertTest, RQ4GoldenDirectoryAndSharedTree) {
     store(SequenceEntry::sss("SR", "RUN", {.n0 = 5, .nf = 9, .nc = 2}, 1));
     const Conversion c = convert_to_primary(area, lib, "SR");
