@@ -28,5 +28,8 @@ m44_library(m44_cli_lib
 # `m44 run`, the main job: the motion job of animsys with its faces, film and core maps as images.
 m44_library(m44_cli_run SOURCES cmd_run.cpp DEPENDS m44_cli_lib m44_film m44_window m44_image)
 
+# `m44 play`: the buffer loads a main job kept on the pack, played on the 2250 (and the window).
+m44_library(m44_cli_play SOURCES cmd_play.cpp DEPENDS m44_cli_lib m44_window)
+
 m44_program(m44 SOURCES m44_main.cpp
-  DEPENDS m44_cli m44_cli_display m44_cli_plot m44_cli_lib m44_cli_run)
+  DEPENDS m44_cli m44_cli_display m44_cli_plot m44_cli_lib m44_cli_run m44_cli_play)

@@ -122,6 +122,15 @@ add_test(NAME cli.main_job_window
          COMMAND m44 run --window --every 7 --no-film --out ${CMAKE_CURRENT_BINARY_DIR}/main_window)
 set_tests_properties(cli.main_job_window PROPERTIES LABELS window
   PASS_REGULAR_EXPRESSION "2250 faces: 9 images")
+# R-V2, R-V3: the main job's buffer loads played again from its pack by `m44 play`; a name not
+# stored and a pack without the directory refused (tests/frontend/play_flow.cmake).
+add_test(NAME cli.play_stored_loads
+         COMMAND ${CMAKE_COMMAND} -DM44=$<TARGET_FILE:m44>
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/play_stored_loads
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/frontend/play_flow.cmake)
+set_tests_properties(cli.play_stored_loads PROPERTIES LABELS cli)
+m44_cli_test(play_needs_a_name ARGS play x.2314 EXIT 2
+  STDERR "m44 play: needs PACK and NAME\\n" USAGE play)
 add_test(NAME cli.list_job COMMAND m44 list)
 set_tests_properties(cli.list_job PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "cards read +23.*whole job")

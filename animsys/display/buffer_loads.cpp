@@ -6,12 +6,55 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 
 namespace anim {
 
 namespace {
 
 constexpr std::uint32_t block_bytes = 3520; // RECFM F 3520, as the libraries (layouts.md 12)
+constexpr std::array<std::uint8_t, 6> directory_name{0x5C, 0xC2, 0xD3, 0xC4, 0xC9, 0xD9}; // *BLDIR
+
+std::uint16_t h_at(std::span<const std::uint8_t> b, std::size_t at) {
+    return static_cast<std::uint16_t>(b[at] << 8 | b[at + 1]);
+}
+std::uint32_t f_at(std::span<const std::uint8_t> b, std::size_t at) {
+    return std::uint32_t{h_at(b, at)} << 16 | h_at(b, at + 2);
+}
+void put_h_at(std::span<std::uint8_t> b, std::size_t at, std::uint16_t v) {
+    b[at] = static_cast<std::uint8_t>(v >> 8);
+    b[at + 1] = static_cast<std::uint8_t>(v);
+}
+void put_f_at(std::span<std::uint8_t> b, std::size_t at, std::uint32_t v) {
+    put_h_at(b, at, static_cast<std::uint16_t>(v >> 16));
+    put_h_at(b, at + 2, static_cast<std::uint16_t>(v));
+}
+
+emu::dasd::Bytes empty_directory() {
+    emu::dasd::Bytes block(block_bytes, 0);
+    std::copy(directory_name.begin(), directory_name.end(), block.begin());
+    return block;
+}
+
+// The instructions of the directory work, charged by hand because the directory block is the
+// program's buffer of host bytes (docs/cost-model.md, "Charged by hand"). A header checked: C
+// and CH of *BLDIR with their BCs, LH of the count, L of the chain field, CH of the count
+// against 219 and its BC.
+constexpr std::array<emu::OpCount, 6> header_profile{emu::OpCount{emu::Op::C, 1},
+                                                     emu::OpCount{emu::Op::CH, 2},
+                                                     emu::OpCount{emu::Op::BC_not_taken, 3},
+                                                     emu::OpCount{emu::Op::LH, 1},
+                                                     emu::OpCount{emu::Op::L, 1},
+                                                     emu::OpCount{emu::Op::LA, 1}};
+// An entry read into registers: L and LH of the name, LH of the frame, L of the block and the
+// bytes, and the loop's BXLE.
+constexpr std::array<emu::OpCount, 3> entry_read_profile{
+    emu::OpCount{emu::Op::L, 3}, emu::OpCount{emu::Op::LH, 2}, emu::OpCount{emu::Op::BXLE, 1}};
+// An entry filed: the offset (LH of the count, SLL by 4, LA), the fields stored (ST and STH of
+// the name, STH of the frame, ST of the block and the bytes), the count up (AH, STH).
+constexpr std::array<emu::OpCount, 5> entry_store_profile{
+    emu::OpCount{emu::Op::LH, 1}, emu::OpCount{emu::Op::SLL, 1}, emu::OpCount{emu::Op::LA, 1},
+    emu::OpCount{emu::Op::ST, 3}, emu::OpCount{emu::Op::STH, 3}};
 
 } // namespace
 
@@ -53,11 +96,16 @@ std::string Playback::text() const {
     return out;
 }
 
-BufferLoads::BufferLoads(emu::DatasetServices& services, int drive) : m_services(services) {
+BufferLoads::BufferLoads(emu::DatasetServices& services, int drive, BufferLoadsOpen how)
+    : m_services(services) {
     const std::string dsname(buffer_loads_dsname);
     try {
         m_handle = services.open(dsname);
     } catch (const emu::InputError&) {
+        if (how == BufferLoadsOpen::existing) {
+            throw emu::InputError("the pack holds no " + dsname +
+                                  ": no buffer loads were stored on it");
+        }
         services.allocate(drive, dsname,
                           emu::dasd::DatasetAttributes{.dsorg = emu::dasd::dsorg_ps,
                                                        .recfm = emu::dasd::recfm_f,
@@ -69,15 +117,140 @@ BufferLoads::BufferLoads(emu::DatasetServices& services, int drive) : m_services
                                                   .directory_blocks = 0});
         m_handle = services.open(dsname);
     }
+    try {
+        if (m_services.blocks(m_handle) == 0) {
+            if (how == BufferLoadsOpen::existing) {
+                throw emu::InputError(dsname +
+                                      " is empty: it has no directory of stored buffer loads");
+            }
+            m_last_directory = empty_directory();
+            m_services.append_block(m_handle, m_last_directory);
+            return;
+        }
+        // The chain to its last block, the one new entries go into.
+        read_directory(nullptr);
+    } catch (...) {
+        m_services.close(m_handle);
+        throw;
+    }
 }
 
 BufferLoads::~BufferLoads() {
     m_services.close(m_handle);
 }
 
-void BufferLoads::record(const emu::CoreStorage& core, std::uint32_t address, std::uint32_t bytes,
-                         const std::string& label) {
-    const auto list = core.view(address, bytes);
+emu::dasd::Bytes BufferLoads::read_directory_block(std::uint32_t block, std::uint32_t number) {
+    const std::string where = std::string(buffer_loads_dsname) + " block " + std::to_string(block);
+    if (block >= m_services.blocks(m_handle)) {
+        throw emu::InputError(where + " (directory block " + std::to_string(number + 1) +
+                              "): past the dataset's " +
+                              std::to_string(m_services.blocks(m_handle)) + " blocks");
+    }
+    emu::dasd::Bytes bytes = m_services.read_block(m_handle, block);
+    if (!std::equal(directory_name.begin(), directory_name.end(), bytes.begin())) {
+        throw emu::InputError(where + ": not a directory of stored buffer loads (its first six "
+                                      "bytes are not *BLDIR)");
+    }
+    const std::uint16_t n = h_at(bytes, 6);
+    if (n > buffer_load_entries_per_block) {
+        throw emu::InputError(where + ": entry count " + std::to_string(n) + " is past the " +
+                              std::to_string(buffer_load_entries_per_block) + " a block holds");
+    }
+    return bytes;
+}
+
+std::vector<StoredLoad> BufferLoads::read_directory(emu::Supervisor* supervisor) {
+    std::vector<StoredLoad> out;
+    std::uint32_t block = 0;
+    const std::uint32_t blocks = m_services.blocks(m_handle);
+    for (std::uint32_t number = 0;; ++number) {
+        if (number >= blocks) {
+            throw emu::InputError(std::string(buffer_loads_dsname) +
+                                  ": the directory's chain does not end (a loop)");
+        }
+        emu::dasd::Bytes bytes = read_directory_block(block, number);
+        if (supervisor != nullptr) {
+            supervisor->charge(header_profile);
+        }
+        const std::uint16_t n = h_at(bytes, 6);
+        for (std::uint32_t i = 0; i < n; ++i) {
+            const std::size_t at = buffer_load_entry_bytes * (i + 1);
+            const auto entry = std::span<const std::uint8_t>(bytes).subspan(at, 16);
+            const std::string where = std::string(buffer_loads_dsname) + " block " +
+                                      std::to_string(block) + " entry " + std::to_string(i + 1);
+            StoredLoad load{.sequence = c6_text(entry.first(6)),
+                            .frame = h_at(entry, 6),
+                            .first_block = f_at(entry, 8),
+                            .bytes = f_at(entry, 12),
+                            .name = {}};
+            std::copy_n(entry.begin(), 6, load.name.begin());
+            if (supervisor != nullptr) {
+                supervisor->charge(entry_read_profile);
+            }
+            const std::uint32_t last =
+                load.first_block + (load.bytes + block_bytes - 1) / block_bytes;
+            if (load.bytes == 0 || load.frame == 0 || load.first_block == 0 || last > blocks) {
+                throw emu::InputError(
+                    where + " (" + load.label() + "): " + std::to_string(load.bytes) +
+                    " bytes from block " + std::to_string(load.first_block) +
+                    " is not a list inside the dataset's " + std::to_string(blocks) + " blocks");
+            }
+            out.push_back(std::move(load));
+        }
+        const std::uint32_t next = f_at(bytes, 8);
+        if (next == 0) {
+            m_last_directory = std::move(bytes);
+            m_last_directory_block = block;
+            m_last_directory_number = number;
+            return out;
+        }
+        block = next;
+    }
+}
+
+std::vector<StoredLoad> BufferLoads::directory(emu::Supervisor& supervisor) {
+    return read_directory(&supervisor);
+}
+
+std::size_t BufferLoads::size() {
+    return read_directory(nullptr).size();
+}
+
+std::vector<StoredLoad> BufferLoads::loads_of(emu::Supervisor& supervisor,
+                                              const std::string& sequence) {
+    const auto c6 = c6_name(sequence);
+    std::map<std::uint16_t, StoredLoad> frames;
+    for (StoredLoad& load : read_directory(&supervisor)) {
+        // The name compared as the program does it: C of its first four bytes, then CH of the
+        // last two when they agree, each with its BC.
+        const auto& mine = load.name;
+        const bool first = std::equal(c6.begin(), c6.begin() + 4, mine.begin());
+        const bool both = first && std::equal(c6.begin() + 4, c6.end(), mine.begin() + 4);
+        const std::array<emu::OpCount, 4> compare{
+            emu::OpCount{emu::Op::C, 1}, emu::OpCount{emu::Op::CH, first ? 1U : 0U},
+            emu::OpCount{emu::Op::BC_taken, both ? 0U : 1U},
+            emu::OpCount{emu::Op::BC_not_taken, first ? (both ? 2U : 1U) : 0U}};
+        supervisor.charge(compare);
+        if (both) {
+            frames[load.frame] = std::move(load);
+        }
+    }
+    std::vector<StoredLoad> out;
+    for (auto& [frame, load] : frames) {
+        out.push_back(std::move(load));
+    }
+    return out;
+}
+
+void BufferLoads::record(emu::Supervisor& supervisor, std::uint32_t address, std::uint32_t bytes,
+                         const std::string& sequence, std::uint16_t frame) {
+    const auto c6 = c6_name(sequence);
+    if (bytes == 0 || frame == 0) {
+        throw emu::InputError(std::string(buffer_loads_dsname) + ": " + sequence + " FRAME " +
+                              std::to_string(frame) + ": a list of " + std::to_string(bytes) +
+                              " bytes is not a buffer load to keep");
+    }
+    const auto list = supervisor.storage().view(address, bytes);
     std::vector<emu::dasd::Bytes> blocks;
     for (std::uint32_t at = 0; at < bytes; at += block_bytes) {
         emu::dasd::Bytes block(block_bytes, 0);
@@ -86,36 +259,75 @@ void BufferLoads::record(const emu::CoreStorage& core, std::uint32_t address, st
         blocks.push_back(std::move(block));
     }
     const std::uint32_t first = m_services.append_blocks(m_handle, blocks);
-    m_loads.push_back(Stored{.label = label, .first_block = first, .bytes = bytes});
+    // Then the entry: in the last directory block while it has room, else in a new directory
+    // block written first and chained from the last after it.
+    const std::uint16_t n = h_at(m_last_directory, 6);
+    const bool full = n == buffer_load_entries_per_block;
+    emu::dasd::Bytes fresh = full ? empty_directory() : emu::dasd::Bytes{};
+    emu::dasd::Bytes& into = full ? fresh : m_last_directory;
+    const std::uint16_t slot = full ? 0 : n;
+    const std::size_t at = buffer_load_entry_bytes * (slot + 1U);
+    std::copy(c6.begin(), c6.end(), into.begin() + static_cast<std::ptrdiff_t>(at));
+    put_h_at(into, at + 6, frame);
+    put_f_at(into, at + 8, first);
+    put_f_at(into, at + 12, bytes);
+    put_h_at(into, 6, static_cast<std::uint16_t>(slot + 1));
+    supervisor.charge(entry_store_profile);
+    if (!full) {
+        m_services.write_block(m_handle, m_last_directory_block, m_last_directory);
+        return;
+    }
+    const std::uint32_t block = m_services.append_block(m_handle, fresh);
+    put_f_at(m_last_directory, 8, block);
+    m_services.write_block(m_handle, m_last_directory_block, m_last_directory);
+    m_last_directory = std::move(fresh);
+    m_last_directory_block = block;
+    ++m_last_directory_number;
 }
 
 Playback BufferLoads::play(emu::graphics::DisplayLibrary& library, emu::Supervisor& supervisor,
                            std::uint32_t address, int frames_per_second) {
+    const std::vector<StoredLoad> loads = directory(supervisor);
+    return play(library, supervisor, address, loads, frames_per_second);
+}
+
+Playback BufferLoads::play(emu::graphics::DisplayLibrary& library, emu::Supervisor& supervisor,
+                           std::uint32_t address, const std::vector<StoredLoad>& loads,
+                           int frames_per_second, const FrameShown& shown) {
     Playback p;
     p.frames_per_second = std::clamp(frames_per_second, 1, 24);
     const emu::Ticks period = 1'000'000'000 / p.frames_per_second;
     const emu::Ticks start = supervisor.now();
-    for (std::size_t k = 0; k < m_loads.size(); ++k) {
-        const Stored& s = m_loads[k];
+    for (std::size_t k = 0; k < loads.size(); ++k) {
+        const StoredLoad& s = loads[k];
         const emu::Ticks due = start + static_cast<emu::Ticks>(k) * period;
         if (supervisor.now() < due) {
             supervisor.loop().run_until(due); // the program waits for its frame's time
         }
-        PlayedFrame f{.label = s.label, .bytes = s.bytes};
+        if (shown && k > 0) {
+            shown(k - 1);
+        }
+        PlayedFrame f{.label = s.label(), .bytes = s.bytes};
         emu::Ticks t = supervisor.now();
         (void)m_services.read_into(m_handle, s.first_block, s.bytes, address);
         f.read_ns = supervisor.now() - t;
         t = supervisor.now();
         f.load_ns = library.execute_list(address, s.bytes);
-        const emu::Ticks shown = supervisor.now();
+        const emu::Ticks shown_at = supervisor.now();
         // A frame is on time when it is on the 2250 before the next frame's time.
-        f.late_ns = shown > due + period ? shown - (due + period) : 0;
+        f.late_ns = shown_at > due + period ? shown_at - (due + period) : 0;
         p.frames.push_back(std::move(f));
     }
+    const emu::Ticks end = start + static_cast<emu::Ticks>(loads.size()) * period;
+    if (shown && !loads.empty()) {
+        // The last frame stays up for its period before it is shown as seen.
+        if (supervisor.now() < end) {
+            supervisor.loop().run_until(end);
+        }
+        shown(loads.size() - 1);
+    }
     // The playback lasts until the last frame's time is over, or longer when it fell behind.
-    p.elapsed_ns =
-        std::max(supervisor.now(), start + static_cast<emu::Ticks>(m_loads.size()) * period) -
-        start;
+    p.elapsed_ns = std::max(supervisor.now(), end) - start;
     return p;
 }
 

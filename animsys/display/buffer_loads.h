@@ -6,13 +6,19 @@
 // program; playing reads each back straight into the buffer in core (one channel program a
 // track) and loads it into the 2250, frame after frame, on a 24-a-second clock of emulated time.
 // What is measured is whether the 2314 and the channel keep up: each frame's read and load
-// times and whether it was on the 2250 by its time.
+// times and whether it was on the 2250 by its time. Which blocks hold which sequence's frames is
+// a directory on the pack, block 0 of ANIM.BUFLOADS (chained to further directory blocks when it
+// fills; docs/layouts.md section 17), so a later job plays a sequence's loads without computing
+// them again (`m44 play`).
 #pragma once
 
 #include "animsys/core/array_area.h"
 #include "emulator/datasets/dataset_services.h"
 #include "emulator/graphics/display_library.h"
 
+#include <array>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,37 +44,74 @@ struct Playback {
     std::string text() const;
 };
 
+// The directory block (layouts.md section 17): 16-byte header (C6 *BLDIR, H entries, F next
+// directory block, F 0), then 219 entries of 16 bytes (C6 sequence NAME, H FRAME, F first
+// BLOCK, F BYTES).
+inline constexpr std::uint32_t buffer_load_entry_bytes = 16;
+inline constexpr std::uint32_t buffer_load_entries_per_block = 219; // 3520 / 16 - the header
+
+// One entry of the directory: a sequence's frame and the blocks holding its list.
+struct StoredLoad {
+    std::string sequence;
+    std::uint16_t frame = 0;
+    std::uint32_t first_block = 0;
+    std::uint32_t bytes = 0;
+    std::array<std::uint8_t, 6> name{}; // NAME as the entry has it
+    std::string label() const { return sequence + " FRAME " + std::to_string(frame); }
+};
+
+// Whether the constructor may make ANIM.BUFLOADS and its directory, or only opens them.
+enum class BufferLoadsOpen : std::uint8_t { create, existing };
+
 class BufferLoads {
 public:
-    // ANIM.BUFLOADS on the pack of drive n, allocated (10 tracks, 10 more at a time) when the
-    // pack has none.
-    BufferLoads(emu::DatasetServices& services, int drive);
+    // ANIM.BUFLOADS on the pack of drive n. create: allocated (10 tracks, 10 more at a time)
+    // with an empty directory when the pack has none. existing: emu::InputError when the pack
+    // has no ANIM.BUFLOADS; either way, emu::InputError when block 0 is not a directory.
+    BufferLoads(emu::DatasetServices& services, int drive,
+                BufferLoadsOpen how = BufferLoadsOpen::create);
     ~BufferLoads();
     BufferLoads(const BufferLoads&) = delete;
     BufferLoads& operator=(const BufferLoads&) = delete;
 
     // The list of `bytes` bytes at `address` in core (the buffer a picture was just shown from)
-    // appended to the dataset under the label.
-    void record(const emu::CoreStorage& core, std::uint32_t address, std::uint32_t bytes,
-                const std::string& label);
-    // Every list recorded, in order, read into core at `address` (a buffer of at least the
+    // appended to the dataset as frame `frame` of `sequence`: the list's blocks first, then its
+    // directory entry (a kill between leaves blocks no entry names, never an entry naming blocks
+    // not written). The directory work is charged on the supervisor's cost model.
+    void record(emu::Supervisor& supervisor, std::uint32_t address, std::uint32_t bytes,
+                const std::string& sequence, std::uint16_t frame);
+    // The directory as it is on the pack, every entry in the order recorded (the scan charged).
+    std::vector<StoredLoad> directory(emu::Supervisor& supervisor);
+    // A sequence's frames in frame order (a frame recorded again: its latest list).
+    std::vector<StoredLoad> loads_of(emu::Supervisor& supervisor, const std::string& sequence);
+
+    // Called after a frame's list is loaded, once the next frame's time has come (the frame has
+    // been on the 2250 for its period), with the frame's place in the playback (0 first).
+    using FrameShown = std::function<void(std::size_t)>;
+    // The given lists, in order, read into core at `address` (a buffer of at least the
     // longest) and loaded into the 2250, one every 1/frames_per_second of emulated time.
+    Playback play(emu::graphics::DisplayLibrary& library, emu::Supervisor& supervisor,
+                  std::uint32_t address, const std::vector<StoredLoad>& loads,
+                  int frames_per_second = 24, const FrameShown& shown = {});
+    // Every list in the directory, in the order recorded.
     Playback play(emu::graphics::DisplayLibrary& library, emu::Supervisor& supervisor,
                   std::uint32_t address, int frames_per_second = 24);
 
-    std::size_t size() const { return m_loads.size(); }
+    // Entries in the directory, as the pack has it (uncharged: for reports and tests).
+    std::size_t size();
+    std::uint32_t directory_blocks() const { return m_last_directory_number + 1; }
 
 private:
-    struct Stored {
-        std::string label;
-        std::uint32_t first_block = 0;
-        std::uint32_t bytes = 0;
-    };
+    std::vector<StoredLoad> read_directory(emu::Supervisor* supervisor);
+    emu::dasd::Bytes read_directory_block(std::uint32_t block, std::uint32_t expected_next);
+
     emu::DatasetServices& m_services;
     emu::DatasetHandle m_handle{};
-    // The directory of the loads written by this object (the program's own table; the lists
-    // themselves are on the pack).
-    std::vector<Stored> m_loads;
+    // The program's buffer of the last directory block (the one new entries go into), written
+    // to the pack after every entry; the pack is the directory, this block is its copy in hand.
+    emu::dasd::Bytes m_last_directory;
+    std::uint32_t m_last_directory_block = 0;
+    std::uint32_t m_last_directory_number = 0; // 0 = block 0, the first
 };
 
 } // namespace anim

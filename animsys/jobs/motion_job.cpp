@@ -181,8 +181,8 @@ void show_sequences(const MotionRun& run, PictureDisplay& display, BufferLoads& 
                                              .title = label}},
                          label)};
             // R-V2: the completed frame kept as its buffer load, never computed again to show.
-            loads.record(run.area.storage(), run.area.address(display.buffer()),
-                         figures.display.buffer_bytes, label);
+            loads.record(run.m.supervisor(), run.area.address(display.buffer()),
+                         figures.display.buffer_bytes, name, static_cast<std::uint16_t>(k));
             run.report.frames.push_back(std::move(figures));
         }
     }

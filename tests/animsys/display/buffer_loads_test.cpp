@@ -1,6 +1,7 @@
 // Completed frames kept on the pack as 2250 buffer loads and played from there
 // (animsys/display/buffer_loads.h; R-V2, R-V3): the list read back is the list shown, byte for
-// byte and stroke for stroke, and every frame is timed against 1/24 s.
+// byte and stroke for stroke, and every frame is timed against 1/24 s; the directory of the
+// loads is on the pack (docs/layouts.md section 17), so a later job finds a sequence's frames.
 #include "animsys/core/upic_array.h"
 #include "animsys/display/buffer_loads.h"
 #include "animsys/display/picture_display.h"
@@ -45,10 +46,10 @@ TEST(BufferLoads, RV2RV3TheListsPlayedBackAreTheListsShown) {
     const ArrayHandle a = t.line("A", -2.0, -2.0, 2.0, 2.0);
     const ArrayHandle b = t.line("B", -3.0, 1.0, 3.0, -1.0);
     const PictureReport ra = t.display.show(Picture{.name = "A", .upics = {a}});
-    loads.record(t.area.storage(), t.area.address(t.display.buffer()), ra.buffer_bytes, "A");
+    loads.record(t.supervisor, t.area.address(t.display.buffer()), ra.buffer_bytes, "A", 1);
     const PictureReport rb = t.display.show(Picture{.name = "B", .upics = {b}});
     const std::vector<dev::Stroke> shown = t.device.last_regeneration().strokes;
-    loads.record(t.area.storage(), t.area.address(t.display.buffer()), rb.buffer_bytes, "B");
+    loads.record(t.supervisor, t.area.address(t.display.buffer()), rb.buffer_bytes, "B", 1);
     ASSERT_EQ(loads.size(), 2U);
     // The buffer in core is overwritten by the playback's reads.
     const Playback p = loads.play(t.library, t.supervisor, t.area.address(t.display.buffer()));
@@ -56,24 +57,128 @@ TEST(BufferLoads, RV2RV3TheListsPlayedBackAreTheListsShown) {
     EXPECT_EQ(ra.buffer_bytes, 16U); // timer, mode, the positioning, one vector, the transfer
     EXPECT_EQ(p.frames[0].bytes, ra.buffer_bytes);
     EXPECT_EQ(p.frames[1].bytes, rb.buffer_bytes);
-    // A's read finds the arm where the recording left it and takes longer than a 24th of a
-    // second; B's block follows at once.
-    EXPECT_EQ(p.frames[0].read_ns, 58'816'955);
-    EXPECT_EQ(p.frames[1].read_ns, 11'911'965);
+    // A's read finds the arm where the directory's read left it, on the track of A's block; B's
+    // block is the next, but the rotation has passed it.
+    EXPECT_EQ(p.frames[0].read_ns, 12'057'965);
+    EXPECT_EQ(p.frames[1].read_ns, 33'298'834);
     // 16 bytes at the 2250 buffer's microsecond a byte, plus the 64.5 us every load takes.
     EXPECT_EQ(p.frames[0].load_ns, 80'500);
     EXPECT_EQ(p.frames[1].load_ns, 80'500);
     (void)t.library.measure();
     EXPECT_EQ(t.device.last_regeneration().strokes, shown);
-    // A is on the 2250 17.3 ms after its 24th of a second is over, B in time for its own: one
-    // frame on time. The playback still lasts its two 24ths (2 x 41,666,666 ns), so 24 a second
-    // is achieved.
-    EXPECT_EQ(p.frames[0].late_ns, 17'330'789);
+    // Both are on the 2250 within their 24th of a second; the playback lasts its two 24ths
+    // (2 x 41,666,666 ns), so 24 a second is achieved.
+    EXPECT_EQ(p.frames[0].late_ns, 0);
     EXPECT_EQ(p.frames[1].late_ns, 0);
-    EXPECT_EQ(p.on_time(), 1);
+    EXPECT_EQ(p.on_time(), 2);
     EXPECT_EQ(p.elapsed_ns, 83'333'332);
     EXPECT_EQ(p.achieved_millihertz(), 24'000U);
-    EXPECT_NE(p.text().find("2 BUFFER LOADS, 1 ON TIME"), std::string::npos) << p.text();
+    EXPECT_NE(p.text().find("2 BUFFER LOADS, 2 ON TIME"), std::string::npos) << p.text();
+    EXPECT_NE(p.text().find("A FRAME 1 "), std::string::npos) << p.text();
+}
+
+// The directory on the pack: block 0 of ANIM.BUFLOADS, *BLDIR, the count, then an entry a frame
+// (NAME, FRAME, BLOCK, BYTES), byte for byte; a second BufferLoads (a later job) reads it back.
+TEST(BufferLoads, RV2TheDirectoryIsOnThePackByteForByte) {
+    Rig t;
+    const ArrayHandle a = t.line("A", -2.0, -2.0, 2.0, 2.0);
+    {
+        BufferLoads loads(t.services, 0);
+        const PictureReport r = t.display.show(Picture{.name = "A", .upics = {a}});
+        for (std::uint16_t k = 1; k <= 3; ++k) {
+            loads.record(t.supervisor, t.area.address(t.display.buffer()), r.buffer_bytes,
+                         k == 2 ? "WALK" : "RUN", k);
+        }
+    }
+    const emu::DatasetHandle h = t.services.open(std::string(buffer_loads_dsname));
+    EXPECT_EQ(t.services.blocks(h), 4U); // the directory and a block a list
+    const emu::dasd::Bytes block = t.services.read_block(h, 0);
+    t.services.close(h);
+    const std::vector<std::uint8_t> header{0x5C, 0xC2, 0xD3, 0xC4, 0xC9, 0xD9, 0, 3,
+                                           0,    0,    0,    0,    0,    0,    0, 0};
+    EXPECT_TRUE(std::equal(header.begin(), header.end(), block.begin()));
+    // RUN, frame 1, block 1, 16 bytes.
+    const std::vector<std::uint8_t> first{0xD9, 0xE4, 0xD5, 0x40, 0x40, 0x40, 0, 1,
+                                          0,    0,    0,    1,    0,    0,    0, 16};
+    EXPECT_TRUE(std::equal(first.begin(), first.end(), block.begin() + 16));
+    const std::vector<std::uint8_t> second{0xE6, 0xC1, 0xD3, 0xD2, 0x40, 0x40, 0, 2,
+                                           0,    0,    0,    2,    0,    0,    0, 16};
+    EXPECT_TRUE(std::equal(second.begin(), second.end(), block.begin() + 32));
+    EXPECT_TRUE(
+        std::all_of(block.begin() + 64, block.end(), [](std::uint8_t b) { return b == 0; }));
+
+    BufferLoads later(t.services, 0, BufferLoadsOpen::existing);
+    // size() reads the directory uncharged: what it costs is the I/O's own supervisor path.
+    emu::Ticks before = t.supervisor.cpu().total_ns();
+    EXPECT_EQ(later.size(), 3U);
+    const emu::Ticks io_ns = t.supervisor.cpu().total_ns() - before;
+    before = t.supervisor.cpu().total_ns();
+    const std::vector<StoredLoad> run = later.loads_of(t.supervisor, "RUN");
+    ASSERT_EQ(run.size(), 2U);
+    EXPECT_EQ(run[0].label(), "RUN FRAME 1");
+    EXPECT_EQ(run[1].label(), "RUN FRAME 3");
+    EXPECT_EQ(run[1].first_block, 3U);
+    // The header (C, 2 CH, 3 BC not taken, LH, L, LA: 1750 + 3500 + 3000 + 1750 + 1750 + 1250),
+    // three entries read (3 L, 2 LH, BXLE: 10750 each), RUN's two names compared (C, CH, 2 BC
+    // not taken: 5500) and WALK's (C, BC taken: 3000).
+    EXPECT_EQ(t.supervisor.cpu().total_ns() - before - io_ns,
+              13'000 + 3 * 10'750 + 2 * 5'500 + 3'000);
+    EXPECT_TRUE(later.loads_of(t.supervisor, "JUMP").empty());
+}
+
+// A directory block holds 219 entries; the 220th goes into a second one, chained from the first.
+TEST(BufferLoads, AFullDirectoryBlockIsChainedToTheNext) {
+    Rig t;
+    const ArrayHandle a = t.line("A", -2.0, -2.0, 2.0, 2.0);
+    BufferLoads loads(t.services, 0);
+    const PictureReport r = t.display.show(Picture{.name = "A", .upics = {a}});
+    for (std::uint16_t k = 1; k <= 221; ++k) {
+        loads.record(t.supervisor, t.area.address(t.display.buffer()), r.buffer_bytes, "RUN", k);
+    }
+    EXPECT_EQ(loads.directory_blocks(), 2U);
+    BufferLoads later(t.services, 0, BufferLoadsOpen::existing);
+    const std::vector<StoredLoad> run = later.loads_of(t.supervisor, "RUN");
+    ASSERT_EQ(run.size(), 221U);
+    EXPECT_EQ(run[219].frame, 220);
+    EXPECT_EQ(run[219].first_block, 220U); // its list first, then the new directory block 221
+    EXPECT_EQ(run[220].first_block, 222U);
+    const emu::DatasetHandle h = t.services.open(std::string(buffer_loads_dsname));
+    const emu::dasd::Bytes first = t.services.read_block(h, 0);
+    t.services.close(h);
+    EXPECT_EQ(first[6] * 256 + first[7], 219);
+    EXPECT_EQ(first[11], 221); // the chain: block 221
+}
+
+// A pack without the dataset, or with a dataset whose block 0 is not a directory, is refused,
+// naming what is missing.
+TEST(BufferLoads, APackWithoutTheDirectoryIsRefused) {
+    Rig t;
+    try {
+        BufferLoads none(t.services, 0, BufferLoadsOpen::existing);
+        FAIL() << "opened";
+    } catch (const emu::InputError& e) {
+        EXPECT_STREQ(e.what(),
+                     "the pack holds no ANIM.BUFLOADS: no buffer loads were stored on it");
+    }
+    t.services.allocate(0, std::string(buffer_loads_dsname),
+                        emu::dasd::DatasetAttributes{.dsorg = emu::dasd::dsorg_ps,
+                                                     .recfm = emu::dasd::recfm_f,
+                                                     .lrecl = 3520,
+                                                     .blksize = 3520},
+                        emu::dasd::SpaceRequest{.unit = emu::dasd::SpaceUnit::tracks,
+                                                .primary = 1,
+                                                .secondary = 0,
+                                                .directory_blocks = 0});
+    const emu::DatasetHandle h = t.services.open(std::string(buffer_loads_dsname));
+    t.services.append_block(h, emu::dasd::Bytes(3520, 0x11));
+    t.services.close(h);
+    try {
+        BufferLoads old(t.services, 0);
+        FAIL() << "opened";
+    } catch (const emu::InputError& e) {
+        EXPECT_STREQ(e.what(), "ANIM.BUFLOADS block 0: not a directory of stored buffer loads (its "
+                               "first six bytes are not *BLDIR)");
+    }
 }
 
 } // namespace

@@ -91,9 +91,11 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
     // R-V2, R-V3: every frame shown was kept on the pack as its buffer load and played back.
     ASSERT_TRUE(r.playback.has_value());
     ASSERT_EQ(r.playback->frames.size(), r.frames.size());
-    // Each frame's read from the pack, and its load: the same as when the frame was shown.
-    const std::array<emu::Ticks, 6> read_ns{40'099'755, 35'525'554, 31'766'423,
-                                            27'192'222, 23'433'091, 18'858'890};
+    // Each frame's read from the pack, and its load: the same as when the frame was shown. (The
+    // directory entry written after each recorded list, and the directory read before the
+    // playback, leave the disk where the first read finds its block sooner.)
+    const std::array<emu::Ticks, 6> read_ns{12'014'965, 33'255'834, 28'681'633,
+                                            24'922'502, 20'348'301, 16'589'170};
     for (std::size_t i = 0; i < r.frames.size(); ++i) {
         EXPECT_EQ(r.playback->frames[i].label,
                   r.frames[i].sequence + " FRAME " + std::to_string(r.frames[i].frame));
