@@ -24,13 +24,25 @@
 //                        produce the characteristic is the correct one modulo 128.
 //   exponent_underflow - true zero, as with the exponent-underflow mask bit off.
 //   not_finite         - NaN or infinity on the host side (no 360 counterpart); true zero.
+// The arithmetic of hfp_arith.h adds two more:
+//   significance           - an add or subtract whose intermediate fraction is zero; true zero
+//                            (the significance mask bit off), code 0x000E;
+//   floating_point_divide  - a divisor with a zero fraction; the operation is suppressed,
+//                            code 0x000F.
 #pragma once
 
 #include <cstdint>
 
 namespace emu {
 
-enum class HfpCondition { ok, exponent_overflow, exponent_underflow, not_finite };
+enum class HfpCondition {
+    ok,
+    exponent_overflow,
+    exponent_underflow,
+    not_finite,
+    significance,
+    floating_point_divide,
+};
 
 enum class HfpRounding { truncate, round };
 
@@ -51,7 +63,8 @@ inline constexpr std::uint64_t hfp_long_sign_mask = 0x8000'0000'0000'0000ULL;
 inline constexpr std::uint64_t hfp_long_characteristic_mask = 0x7F00'0000'0000'0000ULL;
 inline constexpr std::uint64_t hfp_long_fraction_mask = 0x00FF'FFFF'FFFF'FFFFULL;
 
-// Program-interruption codes: 0x000C exponent overflow, 0x000D exponent underflow.
+// Program-interruption codes: 0x000C exponent overflow, 0x000D exponent underflow, 0x000E
+// significance, 0x000F floating-point divide (A22-6821, "Program Interruption").
 // not_finite is a host-side failure with no interruption of its own, so it maps to 0.
 constexpr std::uint16_t program_interruption_code(HfpCondition condition) {
     switch (condition) {
@@ -59,6 +72,10 @@ constexpr std::uint16_t program_interruption_code(HfpCondition condition) {
         return 0x000C;
     case HfpCondition::exponent_underflow:
         return 0x000D;
+    case HfpCondition::significance:
+        return 0x000E;
+    case HfpCondition::floating_point_divide:
+        return 0x000F;
     case HfpCondition::ok:
     case HfpCondition::not_finite:
         break;
