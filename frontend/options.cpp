@@ -1,7 +1,6 @@
 // The m44 command line's option reader; see commands.h.
-#include "frontend/commands.h"
-
 #include "animsys/core/routines.h"
+#include "frontend/commands.h"
 
 #include <algorithm>
 #include <charconv>
@@ -60,6 +59,8 @@ const std::vector<std::string>& Options::words(std::size_t count, std::string_vi
 emu::InstallationConfig animation_installation() {
     emu::InstallationConfig config;
     config.overlay_structure = anim::overlay_structure();
+    config.resident_bytes = anim::resident_region_bytes;
+    config.overlay_bytes = anim::overlay_area_bytes;
     return config;
 }
 

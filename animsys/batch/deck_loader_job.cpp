@@ -4,7 +4,6 @@
 // does it (IBM 2540 and 1403 component descriptions: docs/devices-unit-record.md). The
 // listing's lines (StoredItem, LoadReport) are made here too.
 #include "animsys/batch/deck_loader.h"
-
 #include "animsys/core/routines.h"
 #include "animsys/jobs/printer_listing.h"
 #include "emulator/core/error.h"

@@ -5,6 +5,7 @@
 // a whole item can be checked before any of it is used.
 #include "animsys/core/frame_set.h"
 
+#include "animsys/core/routines.h"
 #include "animsys/core/upic_array.h"
 #include "emulator/core/error.h"
 
@@ -155,6 +156,7 @@ FrameSetDirectory::directory_bytes(FrameSetKind kind, std::uint32_t tree_bytes,
 FrameSetDirectory FrameSetDirectory::create(ArrayArea& area, std::string_view name,
                                             FrameSetKind kind, std::uint32_t tree_bytes,
                                             std::span<const std::uint32_t> frame_bytes) {
+    const Entry called(area, Group::array_io);
     const std::vector<std::uint8_t> bytes = directory_bytes(kind, tree_bytes, frame_bytes);
     const ArrayHandle handle =
         area.allocate(ArrayKind::frame_set_directory, {.a = std::string(name), .b = "", .frame = 0},
@@ -172,6 +174,7 @@ FrameSetDirectory::FrameSetDirectory(ArrayArea& area, ArrayHandle handle)
 
 FrameSetDirectory FrameSetDirectory::load(ArrayArea& area, std::string_view name,
                                           std::span<const std::uint8_t> bytes) {
+    const Entry called(area, Group::array_io);
     const std::string what = "frame set " + std::string(name);
     (void)c6_field(name, false, what, "name");
     check_directory(bytes, what, false);

@@ -14,15 +14,15 @@ namespace anim {
 namespace {
 
 constexpr std::array<std::string_view, group_count> group_names{
-    "CONTROL", "ARRAYS",    "ARRAYIO", "LIBRARY", "LISTING", "DECK",    "LOADER",
-    "MAPPING", "SEQUENCE",  "POSE",    "INBETWN", "UPICOPS", "SPICOPS", "TRACE",
-    "DISPLAY", "FILM",      "MEASURE", "REPORT"};
+    "CONTROL", "ARRAYS",  "ARRAYIO",  "LIBRARY", "LISTING", "DECK",
+    "LOADER",  "MAPPING", "SEQUENCE", "POSE",    "INBETWN", "UPICOPS",
+    "SPICOPS", "TRACE",   "DISPLAY",  "FILM",    "MEASURE", "REPORT"};
 
 // Which segment each group lives in, in Group order.
 constexpr std::array<std::string_view, group_count> group_segments{
-    "ANIMROOT", "ANIMROOT", "ANIMROOT", "ANIMROOT", "ANIMROOT", "LOAD",    "LOAD",
-    "MAP",      "SEQ",      "SEQ",      "SEQ",      "SEQ",      "SEQ",     "SEQ",
-    "PLAY",     "FILM",     "MEASURE",  "REPORT"};
+    "ANIMROOT", "ANIMROOT", "ANIMROOT", "ANIMROOT", "ANIMROOT", "LOAD",
+    "LOAD",     "MAP",      "SEQ",      "SEQ",      "SEQ",      "SEQ",
+    "SEQ",      "SEQ",      "PLAY",     "FILM",     "MEASURE",  "REPORT"};
 
 // The lines and routines of each part (docs/overlays.md, "The estimates"). The data areas are
 // the segments' own buffers: LOAD's card image (80), listing line (136) and two CCWs (16);

@@ -73,6 +73,12 @@ std::uint32_t code_bytes(const SegmentEstimate& estimate);
 // The structure, for InstallationConfig::overlay_structure.
 emu::OverlayStructure overlay_structure();
 
+// The core the program is link-edited for (docs/overlays.md, "The core budget"): the resident
+// region (the supervisor's work areas and buffers, then the root) and the overlay area (the
+// longest path, SEQ > PLAY, rounded up to the 2,048-byte storage-key block).
+inline constexpr std::uint32_t resident_region_bytes = 40'960;
+inline constexpr std::uint32_t overlay_area_bytes = 24'576;
+
 // The data areas inside a segment: its code ends where they begin.
 std::uint32_t data_origin(emu::OverlaySupervisor& overlays, std::string_view segment);
 

@@ -1,6 +1,7 @@
 // Buffer loads on the pack and played from there; see buffer_loads.h.
 #include "animsys/display/buffer_loads.h"
 
+#include "animsys/core/routines.h"
 #include "emulator/core/error.h"
 #include "emulator/core/time_text.h"
 
@@ -209,6 +210,7 @@ std::vector<StoredLoad> BufferLoads::read_directory(emu::Supervisor* supervisor)
 }
 
 std::vector<StoredLoad> BufferLoads::directory(emu::Supervisor& supervisor) {
+    const Entry called(supervisor, Group::display);
     return read_directory(&supervisor);
 }
 
@@ -218,6 +220,7 @@ std::size_t BufferLoads::size() {
 
 std::vector<StoredLoad> BufferLoads::loads_of(emu::Supervisor& supervisor,
                                               const std::string& sequence) {
+    const Entry called(supervisor, Group::display);
     const auto c6 = c6_name(sequence);
     std::map<std::uint16_t, StoredLoad> frames;
     for (StoredLoad& load : read_directory(&supervisor)) {
@@ -244,6 +247,7 @@ std::vector<StoredLoad> BufferLoads::loads_of(emu::Supervisor& supervisor,
 
 void BufferLoads::record(emu::Supervisor& supervisor, std::uint32_t address, std::uint32_t bytes,
                          const std::string& sequence, std::uint16_t frame) {
+    const Entry called(supervisor, Group::display);
     const auto c6 = c6_name(sequence);
     if (bytes == 0 || frame == 0) {
         throw emu::InputError(std::string(buffer_loads_dsname) + ": " + sequence + " FRAME " +
@@ -287,6 +291,7 @@ void BufferLoads::record(emu::Supervisor& supervisor, std::uint32_t address, std
 
 Playback BufferLoads::play(emu::graphics::DisplayLibrary& library, emu::Supervisor& supervisor,
                            std::uint32_t address, int frames_per_second) {
+    const Entry called(supervisor, Group::display);
     const std::vector<StoredLoad> loads = directory(supervisor);
     return play(library, supervisor, address, loads, frames_per_second);
 }
@@ -294,6 +299,7 @@ Playback BufferLoads::play(emu::graphics::DisplayLibrary& library, emu::Supervis
 Playback BufferLoads::play(emu::graphics::DisplayLibrary& library, emu::Supervisor& supervisor,
                            std::uint32_t address, const std::vector<StoredLoad>& loads,
                            int frames_per_second, const FrameShown& shown) {
+    const Entry called(supervisor, Group::display);
     Playback p;
     p.frames_per_second = std::clamp(frames_per_second, 1, 24);
     const emu::Ticks period = 1'000'000'000 / p.frames_per_second;

@@ -3,7 +3,6 @@
 #include "animsys/jobs/motion_job.h"
 
 #include "animsys/core/routines.h"
-
 #include "animsys/core/spic_array.h"
 #include "animsys/core/upic_array.h"
 #include "animsys/jobs/printer_listing.h"
@@ -334,10 +333,14 @@ std::string MotionJobReport::text() const {
     if (!film.empty()) {
         out += std::to_string(film.size()) + " FILM FRAMES PLOTTED ON THE 835\n";
     }
-    out += "OVERLAY SEGMENTS (FROM THE SYSTEM PACK), SEGMENT LOADS " + emu::ms_text(segment_load_ns) +
-           " MS:\n";
+    out += "OVERLAY SEGMENTS (FROM THE SYSTEM PACK), SEGMENT LOADS " +
+           emu::ms_text(segment_load_ns) + " MS:\n";
     for (const std::string& s : segments) {
         out += "  " + s + "\n";
+    }
+    out += "CORE, AREA BY AREA:\n";
+    for (const std::string& a : core_areas) {
+        out += "  " + a + "\n";
     }
     out += "CPU CHARGED BY ROUTINE GROUP (MODEL 44 COST MODEL):\n";
     for (const std::string& g : groups) {
@@ -395,12 +398,12 @@ std::vector<std::string> segment_lines(const emu::OverlaySupervisor& overlays) {
     for (const emu::SegmentId id : overlays.segments()) {
         const emu::SegmentPlace p = overlays.place(id);
         const emu::SegmentStats& st = overlays.stats(id);
-        std::snprintf(line, sizeof line, "%-8s %-8s X'%05X' %6u BYTES %7llu ENTRIES %3llu LOADS %10s MS",
-                      p.name.c_str(),
-                      p.root ? "(ROOT)" : (p.father ? overlays.place(*p.father).name.c_str() : "-"),
-                      p.origin, p.code_bytes + p.data_bytes,
-                      static_cast<unsigned long long>(st.entries),
-                      static_cast<unsigned long long>(st.loads), emu::ms_text(st.load_ns).c_str());
+        std::snprintf(
+            line, sizeof line, "%-8s %-8s X'%05X' %6u BYTES %7llu ENTRIES %3llu LOADS %10s MS",
+            p.name.c_str(),
+            p.root ? "(ROOT)" : (p.father ? overlays.place(*p.father).name.c_str() : "-"), p.origin,
+            p.code_bytes + p.data_bytes, static_cast<unsigned long long>(st.entries),
+            static_cast<unsigned long long>(st.loads), emu::ms_text(st.load_ns).c_str());
         lines.emplace_back(line);
     }
     return lines;
@@ -412,9 +415,23 @@ std::vector<std::string> group_lines(const emu::OverlaySupervisor& overlays) {
     char line[160];
     for (const emu::GroupId id : overlays.groups()) {
         const emu::GroupStats& st = overlays.group_stats(id);
-        std::snprintf(line, sizeof line, "%-8s IN %-8s %8llu CALLS %12s MS", overlays.group_name(id).c_str(),
+        std::snprintf(line, sizeof line, "%-8s IN %-8s %8llu CALLS %12s MS",
+                      overlays.group_name(id).c_str(),
                       overlays.place(overlays.group_segment(id)).name.c_str(),
                       static_cast<unsigned long long>(st.calls), emu::ms_text(st.cpu_ns).c_str());
+        lines.emplace_back(line);
+    }
+    return lines;
+}
+
+// One line an area of core: its length, what it holds at the end and the most it held.
+std::vector<std::string> area_lines(const emu::CoreMap& map) {
+    std::vector<std::string> lines;
+    char line[160];
+    for (const emu::CoreArea& a : map.by_address()) {
+        std::snprintf(line, sizeof line,
+                      "%-32s X'%05X' %7u BYTES, %7u USED AT THE END, %7u AT MOST", a.name.c_str(),
+                      a.origin, a.length, a.used, a.high_water);
         lines.emplace_back(line);
     }
     return lines;
@@ -444,6 +461,7 @@ MotionJobReport run_motion_job(emu::SystemServices& m, emu::DatasetServices& ser
     report.segment_load_ns = overlays.total_load_ns() - loads_before;
     report.segments = segment_lines(overlays);
     report.groups = group_lines(overlays);
+    report.core_areas = area_lines(m.supervisor().core_map());
     return report;
 }
 

@@ -5,6 +5,7 @@
 #include "animsys/library/libraries.h"
 
 #include "animsys/core/array_area.h"
+#include "animsys/core/routines.h"
 
 #include <algorithm>
 
@@ -120,6 +121,7 @@ Libraries::~Libraries() {
 }
 
 void Libraries::format(const LibrarySpace& space) {
+    const Entry called(m_installation.supervisor(), Group::library);
     // Check first: nothing is allocated when one of the datasets is there already.
     auto exists = [&](const std::string& dsname) {
         try {
@@ -179,6 +181,7 @@ void Libraries::format(const LibrarySpace& space) {
 }
 
 void Libraries::open() {
+    const Entry called(m_installation.supervisor(), Group::library);
     close();
     for (const IndexId index : all_indexes) {
         m_indexes[slot(index)] = m_services.open(index_dsname(index));
@@ -193,6 +196,7 @@ void Libraries::open() {
 }
 
 void Libraries::close() {
+    const Entry called(m_installation.supervisor(), Group::library);
     for (auto& h : m_indexes) {
         if (h) {
             m_services.close(*h);
@@ -411,6 +415,7 @@ std::uint32_t Libraries::insert_row(IndexId index, Search& s, IndexRow row) {
 
 std::optional<IndexRow> Libraries::find(IndexId index, const std::string& name,
                                         const std::string& name2) {
+    const Entry called(m_installation.supervisor(), Group::library);
     return search(index, name, name2).found;
 }
 
@@ -419,6 +424,7 @@ ControlRow Libraries::control(IndexId index) {
 }
 
 std::vector<IndexRow> Libraries::list(IndexId index) {
+    const Entry called(m_installation.supervisor(), Group::library);
     const emu::DatasetHandle h = handle(index);
     const ControlRow c = read_control(h, index_dsname(index), index_short_name(index));
     std::vector<IndexRow> out;
@@ -583,6 +589,7 @@ std::uint32_t& Libraries::high_water(ControlRow& control, IndexId index, Library
 // --- items -----------------------------------------------------------------------------------
 
 IndexRow Libraries::store(const StoreRequest& request, const Bytes& item) {
+    const Entry called(m_installation.supervisor(), Group::library);
     const IndexId index = request.index;
     const std::string dsname = index_dsname(index);
     if (index == IndexId::seq || index == IndexId::scn || index == IndexId::seqfs) {
@@ -678,6 +685,7 @@ IndexRow Libraries::item_row(IndexId index, const std::string& name, const std::
 }
 
 Bytes Libraries::fetch(IndexId index, const std::string& name, const std::string& name2) {
+    const Entry called(m_installation.supervisor(), Group::library);
     IndexId item_index = index;
     const IndexRow row = item_row(index, name, name2, item_index);
     return read_stream(library_of(item_index, row.kind), LibraryAddress::of(row.addr), row.len);
@@ -685,6 +693,7 @@ Bytes Libraries::fetch(IndexId index, const std::string& name, const std::string
 
 Bytes Libraries::fetch_part(IndexId index, const std::string& name, std::uint32_t offset,
                             std::uint32_t length, const std::string& name2) {
+    const Entry called(m_installation.supervisor(), Group::library);
     IndexId item_index = index;
     const IndexRow row = item_row(index, name, name2, item_index);
     if (length == 0 || offset > row.len || length > row.len - offset) {
@@ -709,6 +718,7 @@ Bytes Libraries::fetch_part(IndexId index, const std::string& name, std::uint32_
 IndexRow Libraries::store_sequence(const std::string& name, std::uint8_t code,
                                    const std::vector<Bytes>& rows, std::uint16_t frames,
                                    Replace replace) {
+    const Entry called(m_installation.supervisor(), Group::library);
     const std::string dsname = index_dsname(IndexId::seq);
     const auto c6 = field_name(name, dsname, "NAME");
     const std::string what = "sequence " + name + ": ";
@@ -789,6 +799,7 @@ IndexRow Libraries::store_sequence(const std::string& name, std::uint8_t code,
 }
 
 std::vector<Bytes> Libraries::fetch_sequence(const std::string& name) {
+    const Entry called(m_installation.supervisor(), Group::library);
     const IndexRow row = require(ItemRef{IndexId::seq, name, {}});
     const std::string where = row_where(IndexId::seq, row) + ": ";
     if (row.len < 1 || row.len > seq_max_rows) {
@@ -824,6 +835,7 @@ std::vector<Bytes> Libraries::fetch_sequence(const std::string& name) {
 
 IndexRow Libraries::store_scene(const std::string& name, const SceneTables& tables,
                                 Replace replace) {
+    const Entry called(m_installation.supervisor(), Group::library);
     const std::string dsname = index_dsname(IndexId::scn);
     field_name(name, dsname, "NAME");
     const std::uint16_t act_nu = check_scene_table(tables.activities, "activity", name);
@@ -878,6 +890,7 @@ IndexRow Libraries::store_scene(const std::string& name, const SceneTables& tabl
 }
 
 SceneTables Libraries::fetch_scene(const std::string& name) {
+    const Entry called(m_installation.supervisor(), Group::library);
     const IndexRow row = require(ItemRef{IndexId::scn, name, {}});
     const std::uint32_t act_len = scene_table_bytes(get_h(std::span(row.specific).subspan(0, 2)));
     const std::uint32_t cit_len = scene_table_bytes(get_h(std::span(row.specific).subspan(2, 2)));
@@ -892,6 +905,7 @@ SceneTables Libraries::fetch_scene(const std::string& name) {
 
 IndexRow Libraries::add_frame_set(const std::string& name, const std::string& base_spic,
                                   bool structured) {
+    const Entry called(m_installation.supervisor(), Group::library);
     const IndexId picture = structured ? IndexId::spic : IndexId::upic;
     const IndexRow item = require(ItemRef{picture, name, {}});
     if (item.kind != 0x02) {

@@ -5,6 +5,7 @@
 // each reference, so that a refusal can name the dependants. Write order: REFS goes up before
 // the XREF row is written and down after it is freed, so that a kill between can only leave a
 // count too high (a refusal too many), never an item deletable while something uses it.
+#include "animsys/core/routines.h"
 #include "animsys/library/libraries.h"
 
 #include <algorithm>
@@ -76,6 +77,7 @@ void Libraries::change_refs(const ItemRef& item, int delta) {
 
 void Libraries::add_reference(const ItemRef& referee, const ItemRef& referrer,
                               bool referrer_filed) {
+    const Entry called(m_installation.supervisor(), Group::library);
     if (referee == referrer) {
         throw emu::InputError(item_text(referee) + " cannot refer to itself");
     }
@@ -103,6 +105,7 @@ void Libraries::add_reference(const ItemRef& referee, const ItemRef& referrer,
 }
 
 void Libraries::drop_reference(const ItemRef& referee, const ItemRef& referrer) {
+    const Entry called(m_installation.supervisor(), Group::library);
     const std::vector<XrefRow> rows = xref_rows();
     const auto it = std::find_if(rows.begin(), rows.end(), [&](const XrefRow& row) {
         charge_item_compare();
@@ -125,6 +128,7 @@ void Libraries::drop_reference(const ItemRef& referee, const ItemRef& referrer) 
 }
 
 std::vector<ItemRef> Libraries::dependants(const ItemRef& item) {
+    const Entry called(m_installation.supervisor(), Group::library);
     std::vector<ItemRef> out;
     for (const XrefRow& row : xref_rows()) {
         charge_item_compare();
@@ -168,6 +172,7 @@ void Libraries::release_space(IndexId index, const IndexRow& row) {
 }
 
 std::vector<ItemRef> Libraries::references_of(const ItemRef& item) {
+    const Entry called(m_installation.supervisor(), Group::library);
     std::vector<ItemRef> out;
     for (const XrefRow& x : xref_rows()) {
         charge_item_compare();
@@ -179,6 +184,7 @@ std::vector<ItemRef> Libraries::references_of(const ItemRef& item) {
 }
 
 void Libraries::remove(const ItemRef& item) {
+    const Entry called(m_installation.supervisor(), Group::library);
     const IndexRow row = require(item);
     if (row.refs > 0) {
         throw ItemInUseError(item, dependants(item), row.refs);
@@ -215,6 +221,7 @@ void Libraries::remove(const ItemRef& item) {
 }
 
 IndexRow Libraries::copy(const ItemRef& from, const std::string& name, const std::string& name2) {
+    const Entry called(m_installation.supervisor(), Group::library);
     const IndexRow row = require(from);
     if (row.on_tape()) {
         throw emu::InputError(row_where(from.index, row) + ": " + item_text(from) +

@@ -4,6 +4,7 @@
 // and TM TM at the end), every block moved by a channel program through the supervisor. The
 // tape must have been initialised by the operator (`m44 tape init TAPE ANIMnn`, as IEHINITT):
 // the item's row keeps ADDR = (nn, file number) and FLAGS X'40' while it is on tape only.
+#include "animsys/core/routines.h"
 #include "animsys/library/libraries.h"
 #include "emulator/dasd/dscb.h"
 #include "emulator/services/tape_commands.h"
@@ -225,6 +226,7 @@ Bytes Libraries::read_tape_file(int drive, const std::string& volser, std::uint1
 }
 
 IndexRow Libraries::put_on_tape(const ItemRef& item, int tape_drive) {
+    const Entry called(m_installation.supervisor(), Group::library);
     IndexRow row = require(item);
     const std::string where = row_where(item.index, row) + ": ";
     if (!supported_on_tape(item.index)) {
@@ -258,6 +260,7 @@ IndexRow Libraries::put_on_tape(const ItemRef& item, int tape_drive) {
 }
 
 IndexRow Libraries::read_from_tape(const ItemRef& item, int tape_drive) {
+    const Entry called(m_installation.supervisor(), Group::library);
     Search s;
     IndexRow row = require(item, &s);
     if (!row.on_tape()) {

@@ -113,8 +113,8 @@ std::vector<std::string> InstallationConfig::validate() const {
     // The root's room in the resident region is known once the supervisor has its areas; the
     // Installation checks it then (OverlaySupervisor::install).
     if (!overlay_structure.empty()) {
-        for (const std::string& problem : overlay_structure.problems(
-                 overlay_bytes, std::numeric_limits<std::uint32_t>::max())) {
+        for (const std::string& problem :
+             overlay_structure.problems(overlay_bytes, std::numeric_limits<std::uint32_t>::max())) {
             problems.push_back(problem);
         }
     }

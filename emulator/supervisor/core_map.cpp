@@ -34,6 +34,7 @@ AreaId CoreMap::add(CoreArea area) {
             throw ConfigError("core area " + area.name + " overlaps " + other.name);
         }
     }
+    area.high_water = area.used;
     m_areas.push_back(std::move(area));
     return static_cast<AreaId>(m_areas.size() - 1);
 }
@@ -41,6 +42,7 @@ AreaId CoreMap::add(CoreArea area) {
 void CoreMap::set_used(AreaId id, std::uint32_t used) {
     CoreArea& area = m_areas.at(static_cast<std::size_t>(id));
     area.used = std::min(used, area.length);
+    area.high_water = std::max(area.high_water, area.used);
 }
 
 std::vector<CoreArea> CoreMap::by_address() const {

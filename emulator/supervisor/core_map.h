@@ -27,6 +27,7 @@ struct CoreArea {
     std::uint32_t origin = 0;
     std::uint32_t length = 0;
     std::uint32_t used = 0;
+    std::uint32_t high_water = 0; // the most `used` has been
 };
 
 class CoreMap {

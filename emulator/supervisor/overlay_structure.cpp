@@ -31,9 +31,10 @@ std::string path_names(const OverlayStructure& s, std::size_t i) {
     std::set<std::size_t> seen;
     for (std::size_t at = i; seen.insert(at).second;) {
         names.push_back(s.segments[at].name);
-        const auto father = std::find_if(
-            s.segments.begin(), s.segments.end(),
-            [&](const OverlaySegmentSpec& f) { return f.name == s.segments[at].parent; });
+        const auto father =
+            std::find_if(s.segments.begin(), s.segments.end(), [&](const OverlaySegmentSpec& f) {
+                return f.name == s.segments[at].parent;
+            });
         if (father == s.segments.end()) {
             break;
         }
@@ -99,9 +100,9 @@ std::vector<std::string> OverlayStructure::problems(std::uint32_t overlay_bytes,
         }
     }
     if (root.bytes() > root_room) {
-        out.push_back(who + "the root segment " + root.name + " (" +
-                      std::to_string(root.bytes()) + " bytes) does not fit the " +
-                      std::to_string(root_room) + " bytes left in the resident region");
+        out.push_back(who + "the root segment " + root.name + " (" + std::to_string(root.bytes()) +
+                      " bytes) does not fit the " + std::to_string(root_room) +
+                      " bytes left in the resident region");
     }
     if (longest_path_bytes() > overlay_bytes) {
         out.push_back(who + "the path " + longest_path() + " needs " +

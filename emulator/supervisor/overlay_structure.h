@@ -34,8 +34,8 @@ struct RoutineGroupSpec {
 };
 
 struct OverlayStructure {
-    std::string program;      // "ANIM"
-    OverlaySegmentSpec root;  // the resident part; its parent is ignored
+    std::string program;     // "ANIM"
+    OverlaySegmentSpec root; // the resident part; its parent is ignored
     std::vector<OverlaySegmentSpec> segments;
     std::vector<RoutineGroupSpec> groups;
 

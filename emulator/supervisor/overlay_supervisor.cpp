@@ -40,6 +40,14 @@ std::string ebcdic_name(std::string_view name) {
 
 } // namespace
 
+std::span<const OpCount> call_linkage_profile() {
+    return call_profile;
+}
+
+std::span<const OpCount> segment_entry_profile() {
+    return enter_profile;
+}
+
 SegmentImage make_segment_image(std::string_view name, std::uint32_t code_bytes,
                                 std::uint32_t data_bytes) {
     if (code_bytes < 16) {
@@ -147,8 +155,15 @@ void OverlaySupervisor::install(const OverlayStructure& structure) {
         }
     }
     const OverlaySegmentSpec& r = structure.root;
-    Segment root{make_segment_image(r.name, r.code_bytes, r.data_bytes), r.code_bytes, {}, 0,
-                 true, false, 0, r.holds, {}};
+    Segment root{make_segment_image(r.name, r.code_bytes, r.data_bytes),
+                 r.code_bytes,
+                 {},
+                 0,
+                 true,
+                 false,
+                 0,
+                 r.holds,
+                 {}};
     root.origin = m_supervisor.allocate_resident(r.name, r.bytes());
     m_segments.push_back(std::move(root));
     m_root = static_cast<SegmentId>(m_segments.size() - 1);
@@ -157,7 +172,14 @@ void OverlaySupervisor::install(const OverlayStructure& structure) {
         const std::optional<SegmentId> father =
             spec.parent.empty() ? std::nullopt : find(spec.parent);
         Segment seg{make_segment_image(spec.name, spec.code_bytes, spec.data_bytes),
-                    spec.code_bytes, father, 0, false, false, 0, spec.holds, {}};
+                    spec.code_bytes,
+                    father,
+                    0,
+                    false,
+                    false,
+                    0,
+                    spec.holds,
+                    {}};
         seg.origin = place_segment(spec, father, subtree[i]);
         m_segments.push_back(std::move(seg));
     }
@@ -179,8 +201,15 @@ SegmentId OverlaySupervisor::declare(const std::string& name, std::uint32_t code
                           " bytes) is larger than the " + std::to_string(m_bytes) +
                           "-byte overlay area");
     }
-    m_segments.push_back(Segment{make_segment_image(name, code_bytes, data_bytes), code_bytes,
-                                 std::nullopt, m_origin, false, false, 0, "", {}});
+    m_segments.push_back(Segment{make_segment_image(name, code_bytes, data_bytes),
+                                 code_bytes,
+                                 std::nullopt,
+                                 m_origin,
+                                 false,
+                                 false,
+                                 0,
+                                 "",
+                                 {}});
     return static_cast<SegmentId>(m_segments.size() - 1);
 }
 
@@ -262,8 +291,8 @@ void OverlaySupervisor::verify(SegmentId segment) {
     if (differs.first != in_core.end()) {
         const auto offset = static_cast<std::uint32_t>(differs.first - in_core.begin());
         throw OverlayError("overlay segment " + s.image.name + ": its code in core differs from " +
-                           "its image at X'" + hex(s.origin + offset, 6) +
-                           "' (offset " + std::to_string(offset) +
+                           "its image at X'" + hex(s.origin + offset, 6) + "' (offset " +
+                           std::to_string(offset) +
                            "): something was stored over it since it was loaded");
     }
     s.verified_at = core.store_count();
@@ -303,15 +332,18 @@ void OverlaySupervisor::call(GroupId group, const char* function) {
         const SegmentId caller = m_groups[static_cast<std::size_t>(m_stack.back().group)].segment;
         if (!on_path(caller, segment) && !on_path(segment, caller)) {
             throw OverlayError("exclusive call: " + std::string(function) + " (segment " +
-                               at(segment).image.name + ") called from " +
-                               m_stack.back().function + " (segment " + at(caller).image.name +
+                               at(segment).image.name + ") called from " + m_stack.back().function +
+                               " (segment " + at(caller).image.name +
                                "), which is not on its path and could be overlaid by it");
         }
     }
     m_supervisor.charge(call_profile);
-    const bool same = !m_stack.empty() &&
-                      m_groups[static_cast<std::size_t>(m_stack.back().group)].segment == segment;
-    if (same) {
+    // A call to the caller's own segment or one above it on its path is a direct branch (they
+    // are in core while the caller is); any other goes through the overlay supervisor.
+    const bool direct =
+        !m_stack.empty() &&
+        on_path(segment, m_groups[static_cast<std::size_t>(m_stack.back().group)].segment);
+    if (direct) {
         ++at(segment).stats.entries;
         verify(segment);
     } else {
@@ -454,8 +486,8 @@ void OverlaySupervisor::serialize(StateArchive& archive) {
                 throw StateError("overlay supervisor: segment " + segment.image.name +
                                  " has a bad size or father in the snapshot");
             }
-            segment.image =
-                make_segment_image(segment.image.name, segment.code_bytes, size - segment.code_bytes);
+            segment.image = make_segment_image(segment.image.name, segment.code_bytes,
+                                               size - segment.code_bytes);
             segment.father = has_father ? std::optional<SegmentId>(static_cast<SegmentId>(father))
                                         : std::nullopt;
             segment.verified_at = 0; // verified afresh on the next entry
@@ -478,9 +510,9 @@ void OverlaySupervisor::serialize(StateArchive& archive) {
         archive.io(g.stats.cpu_ns);
         if (archive.loading()) {
             if (segment >= count) {
-                throw StateError("overlay supervisor: routine group " + g.name +
-                                 " names segment " + std::to_string(segment) +
-                                 ", but the snapshot declares " + std::to_string(count));
+                throw StateError("overlay supervisor: routine group " + g.name + " names segment " +
+                                 std::to_string(segment) + ", but the snapshot declares " +
+                                 std::to_string(count));
             }
             g.segment = static_cast<SegmentId>(segment);
         }

@@ -17,6 +17,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -34,6 +35,11 @@ struct SegmentImage {
 // then data_bytes of zeros, the segment's data areas as the linkage editor leaves them.
 SegmentImage make_segment_image(std::string_view name, std::uint32_t code_bytes,
                                 std::uint32_t data_bytes = 0);
+
+// What a routine's call costs: the FORTRAN linkage (every call), and the overlay supervisor's
+// look-up when the call goes down the tree or across it (docs/cost-model.md).
+std::span<const OpCount> call_linkage_profile();
+std::span<const OpCount> segment_entry_profile();
 
 // A segment's code is not what was loaded (a store into it since).
 class OverlayError : public std::runtime_error {

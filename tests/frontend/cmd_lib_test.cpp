@@ -17,6 +17,7 @@
 #include "frontend/cmd_lib.h"
 #include "frontend/cmd_pack.h"
 #include "frontend/cmd_tape.h"
+#include "tests/support/animsys_area.h"
 #include "tests/support/host_tools.h"
 #include "tests/support/test_installation.h"
 
@@ -104,7 +105,7 @@ protected:
             services.mount(0);
             libraries.open();
         }
-        emu::test::TestInstallation t;
+        emu::test::TestInstallation t{anim::test::animation_config()};
         emu::DatasetServices services{*t.machine};
         Libraries libraries{*t.machine, services, 0};
         ArrayArea area{t.machine->supervisor()};

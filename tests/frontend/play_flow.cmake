@@ -26,17 +26,17 @@ endfunction()
 m44_run(0 out err run --out "${WORK}" --no-film)
 m44_run(0 out err play "${pack}" RUN)
 string(REGEX MATCH "^[^\n]*\n[^\n]*\n[^\n]*\n[^\n]*\n" head "${out}")
-# RUN's 21 frames of 350 bytes, each read by channel program and loaded into the 2250; frame 8's
-# block is a rotation away (57.254 ms), so it is late, the other 20 on time.
+# RUN's 21 frames of 350 bytes, each read by channel program and loaded into the 2250, all on
+# time: the blocks lie six to a rotation's worth of reads, so frames 1, 7, 13 and 19 wait longest.
 string(CONCAT want_run "${pack}: RUN, 21 stored buffer loads, none computed\n"
   "PLAYED FROM THE PACK (ANIM.BUFLOADS) AT 24 A SECOND:\n"
-  "  21 BUFFER LOADS, 20 ON TIME; SLOWEST READ AND LOAD 57.668 MS (A FRAME HAS 41.667); "
+  "  21 BUFFER LOADS, 21 ON TIME; SLOWEST READ AND LOAD 36.304 MS (A FRAME HAS 41.667); "
   "24.000 FRAMES A SECOND ACHIEVED\n"
-  "  RUN FRAME 1        350 BYTES  READ   36.013 MS  LOAD   0.414 MS  ON TIME\n")
+  "  RUN FRAME 1        350 BYTES  READ   35.890 MS  LOAD   0.414 MS  ON TIME\n")
 expect_text("m44 play RUN" "${head}" "${want_run}")
-string(FIND "${out}" "  RUN FRAME 8        350 BYTES  READ   57.254 MS  LOAD   0.414 MS  LATE 16.101 MS\n" late)
-if(late EQUAL -1)
-  message(FATAL_ERROR "m44 play RUN: frame 8 is not the late one:\n${out}")
+string(FIND "${out}" "  RUN FRAME 7        350 BYTES  READ   35.890 MS  LOAD   0.414 MS  ON TIME\n" seventh)
+if(seventh EQUAL -1)
+  message(FATAL_ERROR "m44 play RUN: frame 7 does not wait as frame 1 does:\n${out}")
 endif()
 m44_run(1 out err play "${pack}" JUMP)
 expect_text("m44 play JUMP" "${err}"

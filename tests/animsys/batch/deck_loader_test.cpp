@@ -9,6 +9,7 @@
 #include "animsys/sequence/motion_mapping.h"
 #include "emulator/core/error.h"
 #include "emulator/dasd/image_volume_store.h"
+#include "tests/support/animsys_area.h"
 #include "tests/support/deck_cards.h"
 #include "tests/support/host_tools.h"
 #include "tests/support/pack_tools.h"
@@ -99,7 +100,7 @@ protected:
 
     emu::test::ScratchDir dir{"m44_loader_"};
     std::filesystem::path pack = dir / "anim01.2314";
-    emu::test::TestInstallation t;
+    emu::test::TestInstallation t{anim::test::animation_config()};
     emu::DatasetServices services{*t.machine};
     Libraries lib{*t.machine, services, 0};
     ArrayArea area{t.machine->supervisor()};
@@ -400,11 +401,11 @@ TEST_F(DeckLoaderTest, RI6_TheJobReadsTheReaderAndPrintsTheListing) {
     EXPECT_EQ(job.cards, 349U);
     ASSERT_TRUE(job.load.has_value()) << job.error;
     EXPECT_EQ(job.load->items.size(), 36U);
-    EXPECT_EQ(job.reading_ns, 21'004'256'750); // 349 cards at the 2540's 60 ms and a little
-    EXPECT_EQ(job.load->filing_ns, 35'594'679'250);
+    EXPECT_EQ(job.reading_ns, 21'004'306'500); // 349 cards at the 2540's 60 ms and a little
+    EXPECT_EQ(job.load->filing_ns, 35'600'376'250);
     // With the index searches, row decoding and ANIM.XREF scans charged (docs/cost-model.md,
     // "Charged core access"): 64.1 ms more CPU, most of it overlapped with the 2314's rotation.
-    EXPECT_EQ(job.cpu_ns, 208'323'750);
+    EXPECT_EQ(job.cpu_ns, 234'989'750);
     EXPECT_EQ(job.load->library_blocks_written, 36U); // a block for each item
     const std::string paper = t.paper.str();
     EXPECT_NE(paper.find("M44 LOAD JOB   DECK MANWOMAN"), std::string::npos);
@@ -508,7 +509,7 @@ TEST(DeckLoaderFull, RI6AFullLibraryStopsTheFilingAndSaysWhatWasStored) {
     emu::test::ScratchDir dir("m44_loader_full_");
     const std::filesystem::path pack = dir / "anim01.2314";
     emu::test::init_volume(pack);
-    emu::test::TestInstallation t;
+    emu::test::TestInstallation t{anim::test::animation_config()};
     t.machine->disk(0).mount(dev::CkdImage::open(pack));
     emu::DatasetServices services(*t.machine);
     services.mount(0);

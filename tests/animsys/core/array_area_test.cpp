@@ -3,6 +3,7 @@
 // work area, compaction with stable handles, CORE FULL, and the CPU time of a copy. Every byte is
 // checked through CoreStorage.
 #include "animsys/core/array_area.h"
+#include "tests/support/animsys_area.h"
 #include "tests/support/test_installation.h"
 
 #include <cstdint>
@@ -13,7 +14,7 @@ namespace anim {
 namespace {
 
 struct Area {
-    emu::test::TestInstallation installation;
+    emu::test::TestInstallation installation{anim::test::animation_config()};
     ArrayArea area{installation.machine->supervisor()};
     emu::CoreStorage& core() { return installation.machine->storage(); }
 };
@@ -46,21 +47,21 @@ TEST(ArrayArea, StartsAsOneFreeBlockCoveringTheCoreMapsArrayArea) {
     Area t;
     const auto map_area = t.installation.machine->supervisor().core_map().find("array area");
     ASSERT_TRUE(map_area.has_value());
-    EXPECT_EQ(t.area.origin(), 0xA000U);
-    EXPECT_EQ(t.area.length(), 221'184U);
-    EXPECT_EQ(t.core().load_u32(0xA000), 221'184U);
+    EXPECT_EQ(t.area.origin(), 0x10000U);
+    EXPECT_EQ(t.area.length(), 196'608U);
+    EXPECT_EQ(t.core().load_u32(0x10000), 196'608U);
     EXPECT_EQ(t.core().load_u8(0xA004), 0x00); // KIND free
     const AreaUsage u = t.area.usage();
     EXPECT_EQ(u.arrays, 0U);
-    EXPECT_EQ(u.largest_free, 221'184U);
+    EXPECT_EQ(u.largest_free, 196'608U);
 }
 
 TEST(ArrayArea, BlockHeaderIsByteExact) {
     Area t;
     const ArrayHandle h = t.area.allocate(ArrayKind::upic, {.a = "MAN1", .b = "LEG"}, 100, 10);
     const std::uint32_t block = t.area.block_origin(h);
-    EXPECT_EQ(block, 0xA000U);
-    EXPECT_EQ(t.area.address(h), 0xA018U);
+    EXPECT_EQ(block, 0x10000U);
+    EXPECT_EQ(t.area.address(h), 0x10018U);
     EXPECT_EQ(t.area.address(h) % 8, 0U);
     const std::vector<std::uint8_t> expected{0x00, 0x00, 0x00, 0x80, // LEN 128 = 24 + 104
                                              0x01, 0x00, 0x00, 0x0A, // KIND UPIC, FLAGS, WIDTH 10
@@ -69,7 +70,7 @@ TEST(ArrayArea, BlockHeaderIsByteExact) {
                                              0x00, 0x00, 0x00, 0x00};            // FRAME, zero
     EXPECT_EQ(bytes_at(t.core(), block, 24), expected);
     // The rest of the area is the next block, free.
-    EXPECT_EQ(t.core().load_u32(0xA080), 221'184U - 128U);
+    EXPECT_EQ(t.core().load_u32(0x10080), 196'608U - 128U);
     EXPECT_EQ(t.core().load_u8(0xA084), 0x00);
     EXPECT_EQ(t.area.name(h), "MAN1.LEG");
 }
@@ -101,7 +102,7 @@ TEST(ArrayArea, AllocateFreeAndCompactKeepEveryByteAndHandles) {
     const std::uint32_t before = t.area.block_origin(handles[5]);
     t.area.compact();
     EXPECT_LT(t.area.block_origin(handles[5]), before);
-    EXPECT_EQ(t.area.block_origin(handles[1]), 0xA000U);
+    EXPECT_EQ(t.area.block_origin(handles[1]), 0x10000U);
     for (const std::size_t i : {1U, 3U, 4U, 5U}) {
         EXPECT_TRUE(t.area.live(handles[i]));
         EXPECT_TRUE(has_pattern(t.area, handles[i], sizes[i], static_cast<std::uint8_t>(i * 31)))
@@ -111,12 +112,12 @@ TEST(ArrayArea, AllocateFreeAndCompactKeepEveryByteAndHandles) {
     const auto blocks = t.area.blocks();
     ASSERT_EQ(blocks.size(), 5U);
     EXPECT_EQ(blocks.back().kind, ArrayKind::free);
-    std::uint32_t at = 0xA000;
+    std::uint32_t at = 0x10000;
     for (const BlockInfo& b : blocks) {
         EXPECT_EQ(b.origin, at);
         at += b.length;
     }
-    EXPECT_EQ(at, 0xA000U + 221'184U);
+    EXPECT_EQ(at, 0x10000U + 196'608U);
 }
 
 TEST(ArrayArea, FreeMergesAdjacentFreeBlocks) {
@@ -132,7 +133,7 @@ TEST(ArrayArea, FreeMergesAdjacentFreeBlocks) {
     EXPECT_EQ(blocks[0].length, 240U);
     // First fit reuses the merged block.
     const ArrayHandle d = t.area.allocate(ArrayKind::tcc, {.a = "D"}, 200, 10);
-    EXPECT_EQ(t.area.block_origin(d), 0xA000U);
+    EXPECT_EQ(t.area.block_origin(d), 0x10000U);
     EXPECT_TRUE(t.area.live(c));
 }
 
@@ -290,9 +291,12 @@ TEST(ArrayArea, CompactionChargesTheCopyOnTheCostModel) {
                                 model.time_of(emu::Op::SR) +
                                 106 * (model.time_of(emu::Op::L) + model.time_of(emu::Op::ST) +
                                        model.time_of(emu::Op::LA) + model.time_of(emu::Op::BCT));
-    EXPECT_EQ(sup.cpu().total_ns() - before, expected);
-    EXPECT_EQ(sup.cpu().count(emu::Op::L) - loads_before, 106U);
-    EXPECT_EQ(model.cost_of(ArrayArea::copy_profile(b_at, 0xA000, 424)), expected);
+    // The call from outside any routine: the linkage and the overlay supervisor's entry (its
+    // four L and three L).
+    EXPECT_EQ(sup.cpu().total_ns() - before, expected + model.cost_of(emu::call_linkage_profile()) +
+                                                 model.cost_of(emu::segment_entry_profile()));
+    EXPECT_EQ(sup.cpu().count(emu::Op::L) - loads_before, 106U + 4U + 3U);
+    EXPECT_EQ(model.cost_of(ArrayArea::copy_profile(b_at, 0x10000, 424)), expected);
 }
 
 TEST(ArrayArea, CoreMapTextAndTheInstallationsCoreMapShowTheArrays) {
@@ -301,7 +305,7 @@ TEST(ArrayArea, CoreMapTextAndTheInstallationsCoreMapShowTheArrays) {
     t.core().store_u16(t.area.address(h) + 2, 3); // NU = 3 rows used
     const std::string text = t.area.core_map_text();
     EXPECT_NE(text.find("MAN1.ARM"), std::string::npos) << text;
-    EXPECT_NE(text.find("X'0A000'"), std::string::npos) << text;
+    EXPECT_NE(text.find("X'10000'"), std::string::npos) << text;
     EXPECT_NE(text.find("% FULL"), std::string::npos) << text;
     EXPECT_EQ(t.area.blocks().front().used, 24U + 30U);
     const auto map_area = t.installation.machine->supervisor().core_map().find("array area");

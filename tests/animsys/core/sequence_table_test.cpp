@@ -3,6 +3,7 @@
 // its message, and the in-core table (header, append, growth by copy, find, remove, library
 // form).
 #include "animsys/core/sequence_table.h"
+#include "tests/support/animsys_area.h"
 #include "tests/support/test_installation.h"
 
 #include <cstdint>
@@ -14,7 +15,7 @@ namespace anim {
 namespace {
 
 struct Area {
-    emu::test::TestInstallation installation;
+    emu::test::TestInstallation installation{anim::test::animation_config()};
     ArrayArea area{installation.machine->supervisor()};
     emu::CoreStorage& core() { return installation.machine->storage(); }
     std::vector<std::uint8_t> bytes(std::uint32_t address, std::uint32_t length) {

@@ -588,7 +588,7 @@ TEST(SpicArray, CompactionKeepsTheContinuationChain) {
     EXPECT_GT(cp_before, t.area.address(filler_b));
     t.area.free(filler_a);
     t.area.compact();
-    EXPECT_EQ(t.area.block_origin(man.handle()), 0xA000U);
+    EXPECT_EQ(t.area.block_origin(man.handle()), 0x10000U);
     const std::uint32_t cp = man.continuation();
     EXPECT_EQ(cp, cp_before - 424);
     ASSERT_TRUE(t.area.handle_at(cp).has_value());

@@ -2,6 +2,7 @@
 // 2447-2490): the header halfwords and point rows byte for byte, short HFP rounded, halfword
 // access of misaligned rows, growth by copying (R-U4) that keeps hinge rows, and R-S8.
 #include "animsys/core/upic_array.h"
+#include "tests/support/animsys_area.h"
 #include "tests/support/test_installation.h"
 
 #include <cstdint>
@@ -12,7 +13,7 @@ namespace anim {
 namespace {
 
 struct Area {
-    emu::test::TestInstallation installation;
+    emu::test::TestInstallation installation{anim::test::animation_config()};
     ArrayArea area{installation.machine->supervisor()};
     emu::CoreStorage& core() { return installation.machine->storage(); }
     std::vector<std::uint8_t> bytes(std::uint32_t address, std::uint32_t length) {
@@ -166,7 +167,7 @@ TEST(UpicArray, SurvivesCompactionThroughItsHandle) {
     (void)upic.add_point({.x = 4.0, .y = -4.5, .intensity = 1});
     t.area.free(first);
     t.area.compact();
-    EXPECT_EQ(t.area.block_origin(upic.handle()), 0xA000U);
+    EXPECT_EQ(t.area.block_origin(upic.handle()), 0x10000U);
     EXPECT_EQ(upic.point(3).x, 4.0);
     EXPECT_EQ(upic.point(3).y, -4.5);
     UpicArray again(t.area, upic.handle());

@@ -5,6 +5,7 @@
 #include "animsys/core/upic_array.h"
 #include "animsys/display/buffer_loads.h"
 #include "animsys/display/picture_display.h"
+#include "tests/support/animsys_area.h"
 #include "tests/support/host_tools.h"
 #include "tests/support/pack_tools.h"
 #include "tests/support/test_installation.h"
@@ -28,7 +29,7 @@ struct Rig {
     }
     emu::test::ScratchDir dir{"m44_bufloads_"};
     std::filesystem::path pack = dir / "anim01.2314";
-    emu::test::TestInstallation installation;
+    emu::test::TestInstallation installation{anim::test::animation_config()};
     emu::Supervisor& supervisor = installation.machine->supervisor();
     dev::Display2250& device = installation.machine->display();
     emu::DatasetServices services{*installation.machine};
@@ -59,8 +60,8 @@ TEST(BufferLoads, RV2RV3TheListsPlayedBackAreTheListsShown) {
     EXPECT_EQ(p.frames[1].bytes, rb.buffer_bytes);
     // A's read finds the arm where the directory's read left it, on the track of A's block; B's
     // block is the next, but the rotation has passed it.
-    EXPECT_EQ(p.frames[0].read_ns, 12'057'965);
-    EXPECT_EQ(p.frames[1].read_ns, 33'298'834);
+    EXPECT_EQ(p.frames[0].read_ns, 12'008'215);
+    EXPECT_EQ(p.frames[1].read_ns, 33'249'084);
     // 16 bytes at the 2250 buffer's microsecond a byte, plus the 64.5 us every load takes.
     EXPECT_EQ(p.frames[0].load_ns, 80'500);
     EXPECT_EQ(p.frames[1].load_ns, 80'500);
@@ -121,8 +122,11 @@ TEST(BufferLoads, RV2TheDirectoryIsOnThePackByteForByte) {
     // The header (C, 2 CH, 3 BC not taken, LH, L, LA: 1750 + 3500 + 3000 + 1750 + 1750 + 1250),
     // three entries read (3 L, 2 LH, BXLE: 10750 each), RUN's two names compared (C, CH, 2 BC
     // not taken: 5500) and WALK's (C, BC taken: 3000).
+    // And loads_of's call from outside any routine: the linkage and the overlay supervisor's entry.
     EXPECT_EQ(t.supervisor.cpu().total_ns() - before - io_ns,
-              13'000 + 3 * 10'750 + 2 * 5'500 + 3'000);
+              13'000 + 3 * 10'750 + 2 * 5'500 + 3'000 +
+                  t.installation.machine->cost_model().cost_of(emu::call_linkage_profile()) +
+                  t.installation.machine->cost_model().cost_of(emu::segment_entry_profile()));
     EXPECT_TRUE(later.loads_of(t.supervisor, "JUMP").empty());
 }
 

@@ -4,6 +4,7 @@
 #include "animsys/core/upic_array.h"
 #include "animsys/display/film_output.h"
 #include "animsys/display/picture_display.h"
+#include "tests/support/animsys_area.h"
 #include "tests/support/test_installation.h"
 
 #include <cstdint>
@@ -23,7 +24,7 @@ emu::InstallationConfig tv_lens() {
 }
 
 struct Rig {
-    emu::test::TestInstallation installation{tv_lens()};
+    emu::test::TestInstallation installation{anim::test::animation_config(tv_lens())};
     emu::Supervisor& supervisor = installation.machine->supervisor();
     ArrayArea area{supervisor};
     gfx::DisplayLibrary library{supervisor, installation.machine->config().addresses.display,
@@ -67,7 +68,8 @@ TEST(FilmOutput, TheFilmFrameHasTheStrokesOfThe2250Picture) {
     EXPECT_EQ(plotted.frame, 1U);
     EXPECT_EQ(plotted.draws, shown.vectors);
     EXPECT_EQ(plotted.clipped, shown.clipped);
-    EXPECT_EQ(plotted.cpu_ns, 3'776'490);
+    // The tracing and its one call (trace_picture, from FILM down to SEQ's routine).
+    EXPECT_EQ(plotted.cpu_ns, 3'776'490 + test::Area::linkage_ns_of(*t.installation.machine));
     const auto& film = frames[0].strokes;
     ASSERT_EQ(film.size(), screen.size());
     ASSERT_EQ(screen.size(), shown.strokes);

@@ -4,6 +4,7 @@
 // buffer's limit, flicker (R-V4) and repeatability.
 #include "animsys/core/upic_array.h"
 #include "animsys/display/picture_display.h"
+#include "tests/support/animsys_area.h"
 #include "tests/support/test_installation.h"
 
 #include <cstdint>
@@ -18,7 +19,7 @@ namespace gfx = emu::graphics;
 using Bytes = std::vector<std::uint8_t>;
 
 struct Rig {
-    emu::test::TestInstallation installation;
+    emu::test::TestInstallation installation{anim::test::animation_config()};
     emu::Supervisor& supervisor = installation.machine->supervisor();
     dev::Display2250& device = installation.machine->display();
     ArrayArea area{supervisor};
@@ -83,7 +84,7 @@ TEST(PictureDisplay, RU1AOneLineUpicIsTheExpectedBufferAndStroke) {
     // The 2250's buffer holds the same 16 bytes after the Write channel program.
     const auto device_buffer = t.device.buffer();
     EXPECT_EQ(Bytes(device_buffer.begin(), device_buffer.begin() + 16), Bytes(t.buffer_bytes(16)));
-    EXPECT_EQ(r.cpu_ns, 484'920);
+    EXPECT_EQ(r.cpu_ns, 484'920 + test::Area::linkage_ns_of(*t.installation.machine)); // + the call
     EXPECT_EQ(r.load_ns, 80'500); // 16 bytes at a microsecond a byte, and 64.5 us every load takes
     EXPECT_EQ(r.regeneration_ns, 52'140);
     EXPECT_EQ(r.refresh_period_ns, 25 * emu::ns_per_ms);
@@ -291,8 +292,10 @@ TEST(PictureDisplay, RV4TwoThousandLongVectorsFlickerAndTwentyDoNot) {
     EXPECT_EQ(r2000.regeneration_ns, 184'544'846);
     EXPECT_EQ(r20.load_ns, 156'500);
     EXPECT_EQ(r2000.load_ns, 8'076'500);
-    EXPECT_EQ(r20.cpu_ns, 3'288'660);
-    EXPECT_EQ(r2000.cpu_ns, 296'249'460);
+    // Each with its one call of trace_picture.
+    const emu::Ticks call = test::Area::linkage_ns_of(*t.installation.machine);
+    EXPECT_EQ(r20.cpu_ns, 3'288'660 + call);
+    EXPECT_EQ(r2000.cpu_ns, 296'249'460 + call);
 }
 
 TEST(PictureDisplay, APictureShownTwiceGivesTheSameBytesAndTimes) {

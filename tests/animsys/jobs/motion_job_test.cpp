@@ -5,6 +5,7 @@
 #include "animsys/jobs/motion_job.h"
 #include "emulator/dasd/image_volume_store.h"
 #include "tapes/embedded_decks.h"
+#include "tests/support/animsys_area.h"
 #include "tests/support/host_tools.h"
 #include "tests/support/pack_tools.h"
 #include "tests/support/test_installation.h"
@@ -36,7 +37,7 @@ struct Job {
                               dev::parse_deck(emu::embedded_manwoman_deck(), "MANWOMAN"),
                               "MANWOMAN", options, &faces);
     }
-    emu::test::TestInstallation t;
+    emu::test::TestInstallation t{anim::test::animation_config()};
     emu::DatasetServices services{*t.machine};
     Libraries libraries{*t.machine, services, 0};
     ArrayArea area{t.machine->supervisor()};
@@ -62,12 +63,12 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
         emu::Ticks regeneration_ns;
     };
     const std::vector<Shown> shown{
-        {"RUN", 1, 34'033'360, 350, 414'500, 1'077'246},
-        {"RUN", 8, 89'451'790, 350, 414'500, 1'106'565},
-        {"RUN", 15, 95'886'030, 350, 414'500, 1'086'933},
-        {"WOMRUN", 1, 34'918'630, 380, 444'500, 1'191'801},
-        {"WOMRUN", 8, 91'353'260, 380, 444'500, 1'222'034},
-        {"WOMRUN", 15, 97'787'500, 382, 446'500, 1'202'401},
+        {"RUN", 1, 39'754'610, 350, 414'500, 1'077'246},
+        {"RUN", 8, 100'197'790, 350, 414'500, 1'106'565},
+        {"RUN", 15, 107'477'780, 350, 414'500, 1'086'933},
+        {"WOMRUN", 1, 40'639'880, 380, 444'500, 1'191'801},
+        {"WOMRUN", 8, 102'099'260, 380, 444'500, 1'222'034},
+        {"WOMRUN", 15, 109'379'250, 382, 446'500, 1'202'401},
     };
     ASSERT_EQ(r.frames.size(), shown.size());
     for (std::size_t i = 0; i < shown.size(); ++i) {
@@ -94,8 +95,8 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
     // Each frame's read from the pack, and its load: the same as when the frame was shown. (The
     // directory entry written after each recorded list, and the directory read before the
     // playback, leave the disk where the first read finds its block sooner.)
-    const std::array<emu::Ticks, 6> read_ns{12'014'965, 33'255'834, 28'681'633,
-                                            24'922'502, 20'348'301, 16'589'170};
+    const std::array<emu::Ticks, 6> read_ns{11'965'215, 33'206'084, 28'631'883,
+                                            24'872'752, 20'298'551, 16'539'420};
     for (std::size_t i = 0; i < r.frames.size(); ++i) {
         EXPECT_EQ(r.playback->frames[i].label,
                   r.frames[i].sequence + " FRAME " + std::to_string(r.frames[i].frame));
@@ -112,8 +113,9 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
     EXPECT_EQ(r.film.size(), 6U);
     EXPECT_EQ(job.t.machine->plotter().take_frames().size(), 6U);
     // The segments came from the system pack, each loaded once (R-O3).
-    ASSERT_EQ(r.segments.size(), 5U);
-    EXPECT_NE(r.segments[2].find("PLAY: 14336 BYTES, 1 LOADS"), std::string::npos) << r.segments[2];
+    ASSERT_EQ(r.segments.size(), 8U);
+    EXPECT_EQ(r.segments[4],
+              "PLAY     SEQ      X'0DED0'   6960 BYTES      19 ENTRIES   1 LOADS     25.000 MS");
     // The report on the 1403: the frame table and the core map.
     const std::string paper = job.t.paper.str();
     EXPECT_NE(paper.find("M44 MOTION JOB"), std::string::npos);

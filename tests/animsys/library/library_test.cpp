@@ -9,6 +9,7 @@
 #include "emulator/dasd/image_volume_store.h"
 #include "emulator/dasd/pack_checker.h"
 #include "emulator/tape_labels/tape_labels.h"
+#include "tests/support/animsys_area.h"
 #include "tests/support/host_tools.h"
 #include "tests/support/pack_tools.h"
 #include "tests/support/test_installation.h"
@@ -91,7 +92,7 @@ protected:
 
     emu::test::ScratchDir dir{"m44_library_"};
     std::filesystem::path pack = dir / "anim01.2314";
-    emu::test::TestInstallation t;
+    emu::test::TestInstallation t{anim::test::animation_config()};
     emu::DatasetServices services{*t.machine};
     Libraries lib{*t.machine, services, 0};
 };

@@ -5,6 +5,7 @@
 #include "animsys/library/libraries.h"
 #include "animsys/library/work_dataset.h"
 #include "emulator/dasd/image_volume_store.h"
+#include "tests/support/animsys_area.h"
 #include "tests/support/host_tools.h"
 #include "tests/support/pack_tools.h"
 #include "tests/support/test_installation.h"
@@ -42,7 +43,7 @@ protected:
 
     emu::test::ScratchDir dir{"m44_work_"};
     std::filesystem::path pack = dir / "anim01.2314";
-    emu::test::TestInstallation t;
+    emu::test::TestInstallation t{anim::test::animation_config()};
     emu::DatasetServices services{*t.machine};
     Libraries lib{*t.machine, services, 0};
     ArrayArea area{t.machine->supervisor()};
@@ -76,7 +77,7 @@ TEST_F(WorkDatasetTest, RU4AGrowWithNoRoomInCoreGoesThroughANIMWORK) {
     EXPECT_EQ(work.blocks_written(), 18U);
     EXPECT_EQ(work.blocks_read(), 18U);
     // The channel programs' time for the 18 blocks out and back.
-    EXPECT_EQ(t.machine->loop().now() - before, 39'222'743'690);
+    EXPECT_EQ(t.machine->loop().now() - before, 39'186'918'440);
 }
 
 TEST_F(WorkDatasetTest, ASecondSpillRewritesTheBlocksInPlace) {

@@ -4,6 +4,7 @@
 // interpolation shrinks the turning limb.
 #include "animsys/picture/inbetween.h"
 #include "animsys/picture/spic_ops.h"
+#include "tests/support/animsys_area.h"
 #include "tests/support/test_installation.h"
 
 #include <cmath>
@@ -18,7 +19,7 @@ namespace {
 using Bytes = std::vector<std::uint8_t>;
 
 struct Area {
-    emu::test::TestInstallation installation;
+    emu::test::TestInstallation installation{anim::test::animation_config()};
     ArrayArea area{installation.machine->supervisor()};
     Bytes snapshot() {
         const auto view = installation.machine->storage().view(area.origin(), area.length());

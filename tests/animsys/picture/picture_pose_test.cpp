@@ -263,7 +263,12 @@ Man build_man(ArrayArea& area) {
 TEST(PictureFrame, RA1RA4SixteenLimbManPosedByRuna) {
     Area t;
     const Man man = build_man(t.area);
+    const std::uint64_t calls_before = t.calls();
     const FrameResult f = compute_frame(t.area, *man.spic, *man.runa, 3, "RUN");
+    // compute_frame and the 82 calls made under it (the column's values, the pose, and per limb
+    // its allocation and the UPIC look-ups): each a linkage in the frame's figure.
+    const std::uint64_t calls = t.calls() - calls_before;
+    EXPECT_EQ(calls, 83U);
     ASSERT_EQ(f.picture.parts.size(), 16U);
     EXPECT_TRUE(f.ignored.empty());
     for (const SpicNode& n : man.spic->nodes()) {
@@ -294,7 +299,7 @@ TEST(PictureFrame, RA1RA4SixteenLimbManPosedByRuna) {
     expect_point(t.area, f, "TRUNK", 2, waist.x, waist.y);
     const FrameResult f1 = compute_frame(t.area, *man.spic, *man.runa, 1, "RUN");
     expect_point(t.area, f1, "TRUNK", 2, waist.x, waist.y + 0.15);
-    EXPECT_EQ(f.cpu_ns, 29'337'230U);
+    EXPECT_EQ(f.cpu_ns, 29'337'230U + 82U * t.linkage_ns());
 }
 
 // ---- emulated CPU time ----
@@ -311,9 +316,16 @@ emu::Ticks frame_time(int points) {
     SpicArray s = SpicArray::create(t.area, "BAR", 2);
     s.set_principal("BAR");
     const AngleTable table = build_table(t.area, "TURN", 1, {{"BAR", false, {30.0}}});
+    t.make_resident("SEQ");
     const emu::Ticks before = t.area.supervisor().cpu().total_ns();
+    const std::uint64_t calls_before = t.calls();
     const FrameResult f = compute_frame(t.area, s, table, 1, "TURNS");
-    EXPECT_EQ(t.area.supervisor().cpu().total_ns() - before, f.cpu_ns);
+    // Besides the frame's own figure, its call from outside: the linkage and the entry.
+    EXPECT_EQ(t.area.supervisor().cpu().total_ns() - before,
+              f.cpu_ns + t.linkage_ns() + t.entry_ns());
+    // compute_frame and the seven calls made under it (the column, the pose, allocations,
+    // look-ups).
+    EXPECT_EQ(t.calls() - calls_before, 8U);
     return f.cpu_ns;
 }
 
@@ -324,7 +336,8 @@ TEST(PictureFrame, CpuTimePerFrameIsPositiveAndProportionalToPoints) {
     const emu::Ticks t20 = frame_time(20);
     const emu::Ticks t40 = frame_time(40);
     const emu::Ticks t60 = frame_time(60);
-    EXPECT_EQ(t20, 2'915'210U);
+    // The loops, and the seven calls the frame's routines make (each a linkage).
+    EXPECT_EQ(t20, 2'915'210U + 7U * test::default_linkage_ns());
     EXPECT_EQ(t40 - t20, 1'964'700U);
     EXPECT_EQ(t40 - t20, t60 - t40);
     Area t;

@@ -3,6 +3,7 @@
 // pivot onto the father's hinge, detach, pivot relocation, branch and whole-SPIC moves, labels,
 // and what sharing a UPIC means. Every point is read from emulated core.
 #include "animsys/picture/spic_ops.h"
+#include "tests/support/animsys_area.h"
 #include "tests/support/test_installation.h"
 
 #include <cmath>
@@ -17,7 +18,7 @@ namespace {
 using Bytes = std::vector<std::uint8_t>;
 
 struct Area {
-    emu::test::TestInstallation installation;
+    emu::test::TestInstallation installation{anim::test::animation_config()};
     ArrayArea area{installation.machine->supervisor()};
     emu::CoreStorage& core() { return installation.machine->storage(); }
     Bytes snapshot() {

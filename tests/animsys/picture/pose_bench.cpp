@@ -10,6 +10,7 @@
 #include "emulator/dasd/image_volume_store.h"
 #include "emulator/machine/installation.h"
 #include "tapes/embedded_decks.h"
+#include "tests/support/animsys_area.h"
 #include "tests/support/pack_tools.h"
 
 #include <benchmark/benchmark.h>
@@ -22,7 +23,7 @@ namespace {
 struct Figure {
     std::ostringstream paper;
     std::ostringstream typewriter;
-    emu::Installation machine{{},
+    emu::Installation machine{anim::test::animation_config(),
                               emu::HostBindings{.printer_paper = &paper,
                                                 .console_paper = &typewriter,
                                                 .console_keyboard = nullptr}};

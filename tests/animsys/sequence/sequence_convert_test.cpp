@@ -11,6 +11,7 @@
 #include "animsys/sequence/sequence_frames.h"
 #include "emulator/core/error.h"
 #include "emulator/dasd/image_volume_store.h"
+#include "tests/support/animsys_area.h"
 #include "tests/support/host_tools.h"
 #include "tests/support/pack_tools.h"
 #include "tests/support/shipped_deck.h"
@@ -29,7 +30,7 @@ using FrameBytes = std::vector<std::pair<std::string, Bytes>>;
 class ConvertTest : public ::testing::Test {
 protected:
     explicit ConvertTest(std::uint32_t storage = emu::CoreStorage::default_size)
-        : t(emu::InstallationConfig{.storage_bytes = storage}) {
+        : t(test::animation_config(emu::InstallationConfig{.storage_bytes = storage})) {
         emu::test::init_volume(pack);
         t.machine->disk(0).mount(dev::CkdImage::open(pack));
         services.mount(0);
@@ -136,7 +137,7 @@ protected:
 
     emu::test::ScratchDir dir{"m44_conv_"};
     std::filesystem::path pack = dir / "anim01.2314";
-    emu::test::TestInstallation t;
+    emu::test::TestInstallation t{anim::test::animation_config()};
     emu::DatasetServices services{*t.machine};
     Libraries lib{*t.machine, services, 0};
     ArrayArea area{t.machine->supervisor()};
@@ -164,9 +165,9 @@ TEST_F(ConvertTest, RQ4SssOfRunBecomesSpssWithTheSameFrames) {
     // the pack's I/O, and the most core it held at once.
     // (The index searches and the filing's ANIM.XREF work are charged: 5.4 ms of the computing,
     // 22.2 ms in all, overlapped with the pack's I/O.)
-    EXPECT_EQ(c.compute_cpu_ns, 1'970'141'710);
-    EXPECT_EQ(c.cpu_ns, 1'996'635'210);
-    EXPECT_EQ(c.elapsed_ns, 9'870'139'290);
+    EXPECT_EQ(c.compute_cpu_ns, 2'177'449'960);
+    EXPECT_EQ(c.cpu_ns, 2'223'395'710);
+    EXPECT_EQ(c.elapsed_ns, 10'103'409'290);
     EXPECT_EQ(c.core_peak, 35'576U);
     EXPECT_NE(c.text().find("19 FRAMES, 0 WITH A TREE OF THEIR OWN"), std::string::npos)
         << c.text();

@@ -12,6 +12,7 @@
 #include "animsys/sequence/sequence_frames.h"
 #include "emulator/core/error.h"
 #include "emulator/dasd/image_volume_store.h"
+#include "tests/support/animsys_area.h"
 #include "tests/support/host_tools.h"
 #include "tests/support/pack_tools.h"
 #include "tests/support/shipped_deck.h"
@@ -123,7 +124,7 @@ protected:
 
     emu::test::ScratchDir dir{"m44_seq_"};
     std::filesystem::path pack = dir / "anim01.2314";
-    emu::test::TestInstallation t;
+    emu::test::TestInstallation t{anim::test::animation_config()};
     emu::DatasetServices services{*t.machine};
     Libraries lib{*t.machine, services, 0};
     ArrayArea area{t.machine->supervisor()};
@@ -141,8 +142,8 @@ TEST_F(SequenceFramesTest, RQ1RQ3SpstRunHas21FramesAndItsKeyFramesAreComputeFram
     const SpicArray man(area, handle_of(ArrayKind::spic, "MAN"));
     const AngleTable table(area, handle_of(ArrayKind::angle_table, "RUNA"));
     // The emulated CPU time charged for each key frame (deterministic, as every emulated time).
-    const std::array<emu::Ticks, 6> key_cpu_ns{33'833'360, 40'047'920, 46'262'480,
-                                               46'369'040, 46'375'600, 46'282'160};
+    const std::array<emu::Ticks, 6> key_cpu_ns{39'554'610, 45'769'170, 52'829'480,
+                                               52'936'040, 52'942'600, 52'849'160};
     for (int key = 1; key <= 6; ++key) {
         const SequenceFrame f = run.frame(1 + 4 * (key - 1), "F");
         EXPECT_EQ(f.how.rfind("KEY FRAME " + std::to_string(key), 0), 0U) << f.how;

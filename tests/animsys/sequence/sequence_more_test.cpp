@@ -13,6 +13,7 @@
 #include "animsys/sequence/sequence_kinds.h"
 #include "emulator/core/error.h"
 #include "emulator/dasd/image_volume_store.h"
+#include "tests/support/animsys_area.h"
 #include "tests/support/host_tools.h"
 #include "tests/support/pack_tools.h"
 #include "tests/support/shipped_deck.h"
@@ -77,7 +78,7 @@ protected:
 
     emu::test::ScratchDir dir{"m44_more_"};
     std::filesystem::path pack = dir / "anim01.2314";
-    emu::test::TestInstallation t;
+    emu::test::TestInstallation t{anim::test::animation_config()};
     emu::DatasetServices services{*t.machine};
     Libraries lib{*t.machine, services, 0};
     ArrayArea area{t.machine->supervisor()};
