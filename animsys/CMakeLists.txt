@@ -4,6 +4,7 @@
 # R-I6 (docs/batch-input.md).
 m44_library(m44_animsys SOURCES
   core/routines.cpp
+  core/core_charges.cpp
   core/array_area.cpp
   core/upic_array.cpp
   core/spic_array.cpp

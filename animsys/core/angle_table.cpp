@@ -5,8 +5,8 @@
 // larger array (R-U4) moves each row to its new offset.
 #include "animsys/core/angle_table.h"
 
+#include "animsys/core/core_charges.h"
 #include "animsys/core/routines.h"
-
 #include "emulator/core/error.h"
 #include "emulator/hfp/hfp.h"
 
@@ -226,6 +226,9 @@ void AngleTable::grow(int rows, int keys) {
 
 int AngleTable::add_row(std::string_view name, bool free_hinges) {
     const Entry called(*m_area, Group::array_io);
+    charges::header(*m_area);
+    charges::name_search(*m_area, rows_used());
+    charges::row_store(*m_area, row_width());
     const C6 c6 = c6_field(name, false, what(), "NAME");
     const AngleRowKind kind = angle_row_kind(name);
     if (kind != AngleRowKind::segment && free_hinges) {
@@ -261,6 +264,8 @@ int AngleTable::add_row(std::string_view name, bool free_hinges) {
 
 int AngleTable::add_key_frame() {
     const Entry called(*m_area, Group::array_io);
+    charges::header(*m_area);
+    charges::field_check(*m_area, rows_used()); // each row's kind, then its default stored
     const int nku = key_frames_used();
     const int nka = key_frames_allowed();
     if (nku >= nka) {
@@ -336,6 +341,7 @@ void AngleTable::set_value(int row, int key, double value) {
 
 std::vector<std::uint8_t> AngleTable::item_bytes() const {
     const Entry called(*m_area, Group::array_io);
+    charges::copy_out(*m_area, 8U + row_width() * rows_used());
     const auto view =
         m_area->storage().view(m_area->address(m_handle), 8U + row_width() * rows_used());
     return {view.begin(), view.end()};

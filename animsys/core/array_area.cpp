@@ -4,8 +4,8 @@
 // emulated core; every byte moved is moved in CoreStorage and charged on the cost model.
 #include "animsys/core/array_area.h"
 
+#include "animsys/core/core_charges.h"
 #include "animsys/core/routines.h"
-
 #include "emulator/text/ebcdic.h"
 
 #include <algorithm>
@@ -290,6 +290,7 @@ ArrayHandle ArrayArea::reserve_work_area(std::uint32_t bytes) {
 
 void ArrayArea::free(ArrayHandle handle) {
     const Entry called(*this, Group::arrays);
+    charges::header(*this); // the block header rewritten free
     const std::uint32_t block = resolve(handle);
     write_header(block, m_storage.load_u32(block), Key{}, 0, 0);
     m_keys[handle.id].live = false;

@@ -5,8 +5,8 @@
 // row in core is always one the thesis's programs could interpret.
 #include "animsys/core/sequence_table.h"
 
+#include "animsys/core/core_charges.h"
 #include "animsys/core/routines.h"
-
 #include "emulator/core/error.h"
 #include "emulator/core/hex_text.h"
 
@@ -565,6 +565,9 @@ SequenceTable SequenceTable::load(ArrayArea& area, std::string_view name,
 
 int SequenceTable::insert(const SequenceEntry& entry) {
     const Entry called(area(), Group::array_io);
+    charges::header(area());
+    charges::name_search(area(), rows_used());
+    charges::row_store(area(), static_cast<std::uint32_t>(encode(entry).size()));
     const std::vector<std::uint8_t> rows = encode(entry);
     if (row_of(entry.name) != 0) {
         throw ArrayError(what() + ": sequence " + entry.name + " is already in the table");
@@ -597,6 +600,8 @@ int SequenceTable::row_of(std::string_view name) const {
 
 std::optional<SequenceEntry> SequenceTable::find(std::string_view name) const {
     const Entry called(area(), Group::array_io);
+    charges::header(area());
+    charges::name_search(area(), rows_used());
     const int r = row_of(name);
     if (r == 0) {
         return std::nullopt;

@@ -6,8 +6,8 @@
 // leaves core as it was.
 #include "animsys/core/spic_array.h"
 
+#include "animsys/core/core_charges.h"
 #include "animsys/core/routines.h"
-
 #include "animsys/core/spic_rows.h"
 #include "emulator/core/error.h"
 
@@ -474,6 +474,9 @@ void SpicArray::touch() {
 
 void SpicArray::set_principal(std::string_view b_name, std::string_view a_name) {
     const Entry called(*m_area, Group::array_io);
+    charges::header(*m_area);
+    charges::name_search(*m_area, rows_used());
+    charges::row_store(*m_area, spic_row_bytes);
     if (last_row() >= principal_row) {
         throw ArrayError(spic_text() + " already has its principal node (row 2, " +
                          node(principal_row).name + ")");
@@ -534,6 +537,9 @@ std::optional<C6> SpicArray::foreign_a(std::string_view a_name) const {
 int SpicArray::add_son(int father_row, std::string_view b_name, std::string_view a_name,
                        int hinge_row) {
     const Entry called(*m_area, Group::array_io);
+    charges::header(*m_area);
+    charges::name_search(*m_area, rows_used());
+    charges::row_store(*m_area, spic_row_bytes);
     return add_upic_son(father_row, b_name, foreign_a(a_name), hinge_row);
 }
 
@@ -682,6 +688,8 @@ std::vector<std::uint8_t> SpicArray::item_bytes() const {
 
 void SpicArray::validate() const {
     const Entry called(*m_area, Group::array_io);
+    charges::header(*m_area);
+    charges::name_search(*m_area, rows_used()); // every row's name and links
     const std::vector<Segment> chain = segments();
     const emu::CoreStorage& core = m_area->storage();
     std::size_t k = 0;

@@ -6,8 +6,8 @@
 // specification exception.
 #include "animsys/core/upic_array.h"
 
+#include "animsys/core/core_charges.h"
 #include "animsys/core/routines.h"
-
 #include "emulator/core/error.h"
 #include "emulator/hfp/hfp.h"
 
@@ -160,6 +160,7 @@ void UpicArray::check_item(std::span<const std::uint8_t> bytes, ArrayKind kind,
 
 std::vector<std::uint8_t> UpicArray::item_bytes() const {
     const Entry called(*m_area, Group::array_io);
+    charges::copy_out(*m_area, std::uint32_t{rows_used()} * upic_row_bytes);
     const auto view = m_area->storage().view(m_area->address(m_handle),
                                              std::uint32_t{rows_used()} * upic_row_bytes);
     return {view.begin(), view.end()};
@@ -358,6 +359,8 @@ UpicArray UpicArray::copy(ArrayArea& area, const UpicArray& source, const ArrayN
 
 int UpicArray::add_point(const UpicPoint& point) {
     const Entry called(*m_area, Group::array_io);
+    charges::header(*m_area);
+    charges::row_store(*m_area, upic_row_bytes);
     int na = rows_allowed();
     const int nu = rows_used();
     if (nu >= na) {
@@ -382,6 +385,8 @@ int UpicArray::add_point(const UpicPoint& point) {
 
 int UpicArray::add_hinge(const UpicPoint& point) {
     const Entry called(*m_area, Group::array_io);
+    charges::header(*m_area);
+    charges::row_store(*m_area, upic_row_bytes);
     int na = rows_allowed();
     int nu = rows_used();
     int ha = hinges_allowed();

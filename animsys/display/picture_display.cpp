@@ -3,8 +3,8 @@
 // emulated core as the list is built; the list itself is built in core by the graphics library.
 #include "animsys/display/picture_display.h"
 
+#include "animsys/core/core_charges.h"
 #include "animsys/core/routines.h"
-
 #include "animsys/core/upic_array.h"
 #include "emulator/core/time_text.h"
 #include "emulator/text/ebcdic.h"
@@ -172,6 +172,7 @@ std::string PictureReport::text() const {
 
 void check_picture(ArrayArea& area, const Picture& picture) {
     const Entry called(area, Group::trace);
+    charges::field_check(area, picture.upics.size()); // each array live and of UPIC form
     const std::string what = "picture " + picture.name;
     for (std::size_t k = 0; k < picture.upics.size(); ++k) {
         const ArrayHandle handle = picture.upics[k];

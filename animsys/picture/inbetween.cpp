@@ -4,8 +4,8 @@
 // point moved in place (the loop of geometry_cost.cpp, charged).
 #include "animsys/picture/inbetween.h"
 
+#include "animsys/core/core_charges.h"
 #include "animsys/core/routines.h"
-
 #include "animsys/core/upic_array.h"
 #include "animsys/picture/geometry_cost.h"
 #include "animsys/picture/spic_ops.h"
@@ -96,6 +96,7 @@ std::vector<CompletedPicture> inbetween_points(ArrayArea& area, const CompletedP
                                                const CompletedPicture& to, int n,
                                                std::string_view name, std::uint16_t first_frame) {
     const Entry called(area, Group::inbetween);
+    charges::header(area); // the counts of the two pictures compared
     check_count(n, first_frame, "in-betweening");
     check_same_structure(area, from, to);
     c6_name(name);

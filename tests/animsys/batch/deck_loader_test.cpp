@@ -402,10 +402,10 @@ TEST_F(DeckLoaderTest, RI6_TheJobReadsTheReaderAndPrintsTheListing) {
     ASSERT_TRUE(job.load.has_value()) << job.error;
     EXPECT_EQ(job.load->items.size(), 36U);
     EXPECT_EQ(job.reading_ns, 21'004'306'500); // 349 cards at the 2540's 60 ms and a little
-    EXPECT_EQ(job.load->filing_ns, 35'600'376'250);
+    EXPECT_EQ(job.load->filing_ns, 35'599'992'000);
     // With the index searches, row decoding and ANIM.XREF scans charged (docs/cost-model.md,
     // "Charged core access"): 64.1 ms more CPU, most of it overlapped with the 2314's rotation.
-    EXPECT_EQ(job.cpu_ns, 234'989'750);
+    EXPECT_EQ(job.cpu_ns, 260'836'500);
     EXPECT_EQ(job.load->library_blocks_written, 36U); // a block for each item
     const std::string paper = t.paper.str();
     EXPECT_NE(paper.find("M44 LOAD JOB   DECK MANWOMAN"), std::string::npos);

@@ -140,8 +140,8 @@ TEST(UpicArray, RU4AddingAHingePastTheEstimateKeepsEveryHingeAtItsRow) {
     }
     EXPECT_EQ(t.bytes(t.area.address(upic.handle()), 10), (Bytes{0, 10, 0, 10, 0, 6, 0, 3, 0, 0}));
     // The flesh went from offset 30 to offset 70 (both 2 mod 4): halfword and then fullword
-    // moves; the add is charged two LH.
-    EXPECT_EQ(t.installation.machine->supervisor().cpu().count(emu::Op::LH) - halfword_moves, 2U);
+    // moves; the add is charged two LH, and the check of the header's counts four.
+    EXPECT_EQ(t.installation.machine->supervisor().cpu().count(emu::Op::LH) - halfword_moves, 6U);
 }
 
 TEST(UpicArray, RS8DeletingAHingeIsRefused) {

@@ -63,12 +63,12 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
         emu::Ticks regeneration_ns;
     };
     const std::vector<Shown> shown{
-        {"RUN", 1, 39'754'610, 350, 414'500, 1'077'246},
-        {"RUN", 8, 100'197'790, 350, 414'500, 1'106'565},
-        {"RUN", 15, 107'477'780, 350, 414'500, 1'086'933},
-        {"WOMRUN", 1, 40'639'880, 380, 444'500, 1'191'801},
-        {"WOMRUN", 8, 102'099'260, 380, 444'500, 1'222'034},
-        {"WOMRUN", 15, 109'379'250, 382, 446'500, 1'202'401},
+        {"RUN", 1, 39'774'610, 350, 414'500, 1'077'246},
+        {"RUN", 8, 100'430'290, 350, 414'500, 1'106'565},
+        {"RUN", 15, 107'910'280, 350, 414'500, 1'086'933},
+        {"WOMRUN", 1, 40'659'880, 380, 444'500, 1'191'801},
+        {"WOMRUN", 8, 102'331'760, 380, 444'500, 1'222'034},
+        {"WOMRUN", 15, 109'811'750, 382, 446'500, 1'202'401},
     };
     ASSERT_EQ(r.frames.size(), shown.size());
     for (std::size_t i = 0; i < shown.size(); ++i) {
@@ -137,6 +137,27 @@ TEST(MotionJob, TheSameDeckGivesTheSameFigures) {
     EXPECT_EQ(a.frame_table(), b.frame_table());
     EXPECT_EQ(a.elapsed_ns, b.elapsed_ns);
     EXPECT_EQ(first.t.paper.str(), second.t.paper.str());
+}
+
+} // namespace
+} // namespace anim
+
+namespace anim {
+namespace {
+
+// R-O3, R-M1: the job in checking mode, every frame shown and filmed. Every routine of the
+// animation system that the job calls charges something besides its linkage.
+TEST(MotionJob, RO3EveryRoutineTheJobCallsCharges) {
+    emu::test::ScratchDir dir("m44_motion_check_");
+    Job job(dir / "anim01.2314");
+    job.t.machine->overlays().set_charge_check(true);
+    const MotionJobReport r = job.run({.every_nth = 1});
+    ASSERT_TRUE(r.load.load.has_value()) << r.load.error;
+    std::string uncharged;
+    for (const emu::UnchargedReturn& u : job.t.machine->overlays().uncharged_returns()) {
+        uncharged += u.function + " (" + std::to_string(u.count) + " times)\n";
+    }
+    EXPECT_EQ(uncharged, "");
 }
 
 } // namespace

@@ -165,9 +165,9 @@ TEST_F(ConvertTest, RQ4SssOfRunBecomesSpssWithTheSameFrames) {
     // the pack's I/O, and the most core it held at once.
     // (The index searches and the filing's ANIM.XREF work are charged: 5.4 ms of the computing,
     // 22.2 ms in all, overlapped with the pack's I/O.)
-    EXPECT_EQ(c.compute_cpu_ns, 2'177'449'960);
-    EXPECT_EQ(c.cpu_ns, 2'223'395'710);
-    EXPECT_EQ(c.elapsed_ns, 10'103'409'290);
+    EXPECT_EQ(c.compute_cpu_ns, 2'225'236'710);
+    EXPECT_EQ(c.cpu_ns, 2'275'659'960);
+    EXPECT_EQ(c.elapsed_ns, 10'138'691'790);
     EXPECT_EQ(c.core_peak, 35'576U);
     EXPECT_NE(c.text().find("19 FRAMES, 0 WITH A TREE OF THEIR OWN"), std::string::npos)
         << c.text();

@@ -142,8 +142,8 @@ TEST_F(SequenceFramesTest, RQ1RQ3SpstRunHas21FramesAndItsKeyFramesAreComputeFram
     const SpicArray man(area, handle_of(ArrayKind::spic, "MAN"));
     const AngleTable table(area, handle_of(ArrayKind::angle_table, "RUNA"));
     // The emulated CPU time charged for each key frame (deterministic, as every emulated time).
-    const std::array<emu::Ticks, 6> key_cpu_ns{39'554'610, 45'769'170, 52'829'480,
-                                               52'936'040, 52'942'600, 52'849'160};
+    const std::array<emu::Ticks, 6> key_cpu_ns{39'574'610, 45'789'170, 53'049'480,
+                                               53'156'040, 53'162'600, 53'069'160};
     for (int key = 1; key <= 6; ++key) {
         const SequenceFrame f = run.frame(1 + 4 * (key - 1), "F");
         EXPECT_EQ(f.how.rfind("KEY FRAME " + std::to_string(key), 0), 0U) << f.how;
