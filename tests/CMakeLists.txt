@@ -157,6 +157,11 @@ m44_cli_test(lib_usage_error ARGS lib ls EXIT 2 STDERR "m44 lib ls: needs PACK\\
 string(CONCAT no_such_storage "m44 list: installation:\\n"
   "storage: 102400 bytes; a Model 44 has 32768, 65536, 131072 or 262144\\n")
 m44_cli_test(bad_storage_size ARGS list --storage 100K EXIT 1 STDERR "${no_such_storage}")
+# R-O3: an overlay area the animation system's tree cannot fit is refused when the installation
+# is configured, naming the longest path.
+string(CONCAT tree_too_long "m44 config: installation:\n"
+  "overlay structure ANIM: the path SEQ > PLAY needs 23040 bytes; the overlay area has 16384\n")
+m44_cli_test(overlay_area_too_small ARGS config --overlay 16K EXIT 1 STDERR "${tree_too_long}")
 add_test(NAME cli.deck_check_long_card
   COMMAND m44 deck check ${CMAKE_CURRENT_SOURCE_DIR}/data/long_card.deck)
 set_tests_properties(cli.deck_check_long_card PROPERTIES LABELS cli

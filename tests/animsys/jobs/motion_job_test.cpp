@@ -114,8 +114,21 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
     EXPECT_EQ(job.t.machine->plotter().take_frames().size(), 6U);
     // The segments came from the system pack, each loaded once (R-O3).
     ASSERT_EQ(r.segments.size(), 8U);
-    EXPECT_EQ(r.segments[4],
-              "PLAY     SEQ      X'0DED0'   6960 BYTES      19 ENTRIES   1 LOADS     25.000 MS");
+    // Each segment once: the job's phases run in order (LOAD, MAP, then SEQ with PLAY, then
+    // FILM over PLAY, then REPORT over LOAD and SEQ) and none comes back to a segment it left.
+    // The root was read from the 2540's binary deck (270 cards, a card cycle each) when the
+    // libraries were formatted, before the system pack held it; the others from the pack.
+    // MEASURE is not called by this job.
+    const std::vector<std::string> segments{
+        "ANIMROOT (ROOT)   X'00B80'  21600 BYTES    3760 ENTRIES   1 LOADS  16200.637 MS",
+        "LOAD     -        X'0A000'  13912 BYTES       3 ENTRIES   1 LOADS     61.969 MS",
+        "MAP      -        X'0D658'   4240 BYTES       1 ENTRIES   1 LOADS     51.314 MS",
+        "SEQ      -        X'0A000'  16080 BYTES    1501 ENTRIES   1 LOADS     99.939 MS",
+        "PLAY     SEQ      X'0DED0'   6960 BYTES      19 ENTRIES   1 LOADS     25.000 MS",
+        "FILM     SEQ      X'0DED0'   5040 BYTES       8 ENTRIES   1 LOADS     86.969 MS",
+        "MEASURE  SEQ      X'0DED0'   4480 BYTES       0 ENTRIES   0 LOADS      0.000 MS",
+        "REPORT   -        X'0A000'   2600 BYTES       1 ENTRIES   1 LOADS     53.704 MS"};
+    EXPECT_EQ(r.segments, segments);
     // The report on the 1403: the frame table and the core map.
     const std::string paper = job.t.paper.str();
     EXPECT_NE(paper.find("M44 MOTION JOB"), std::string::npos);
