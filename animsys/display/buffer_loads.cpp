@@ -307,9 +307,7 @@ Playback BufferLoads::play(emu::graphics::DisplayLibrary& library, emu::Supervis
     for (std::size_t k = 0; k < loads.size(); ++k) {
         const StoredLoad& s = loads[k];
         const emu::Ticks due = start + static_cast<emu::Ticks>(k) * period;
-        if (supervisor.now() < due) {
-            supervisor.loop().run_until(due); // the program waits for its frame's time
-        }
+        supervisor.wait_until(due); // the program waits for its frame's time
         if (shown && k > 0) {
             shown(k - 1);
         }
@@ -327,9 +325,7 @@ Playback BufferLoads::play(emu::graphics::DisplayLibrary& library, emu::Supervis
     const emu::Ticks end = start + static_cast<emu::Ticks>(loads.size()) * period;
     if (shown && !loads.empty()) {
         // The last frame stays up for its period before it is shown as seen.
-        if (supervisor.now() < end) {
-            supervisor.loop().run_until(end);
-        }
+        supervisor.wait_until(end);
         shown(loads.size() - 1);
     }
     // The playback lasts until the last frame's time is over, or longer when it fell behind.

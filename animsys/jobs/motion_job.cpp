@@ -338,6 +338,10 @@ std::string MotionJobReport::text() const {
     for (const std::string& s : segments) {
         out += "  " + s + "\n";
     }
+    out += "EMULATED TIME, " + emu::ms_text(elapsed_ns) + " MS IN ALL:\n";
+    for (const std::string& t : time_shares) {
+        out += "  " + t + "\n";
+    }
     out += "CORE, AREA BY AREA:\n";
     for (const std::string& a : core_areas) {
         out += "  " + a + "\n";
@@ -424,6 +428,31 @@ std::vector<std::string> group_lines(const emu::OverlaySupervisor& overlays) {
     return lines;
 }
 
+// Where the job's emulated time went: the CPU (charged), the wait state, and each channel's
+// busy time (which overlaps both); each with its share of the whole job in tenths of a percent.
+std::vector<std::string> share_lines(const MotionJobReport& r, const emu::SupervisorCounters& a,
+                                     const emu::SupervisorCounters& b) {
+    const emu::Ticks whole = std::max<emu::Ticks>(r.elapsed_ns, 1);
+    auto line = [&](const std::string& what, emu::Ticks ns) {
+        return what + " " + emu::ms_text(ns) + " MS, " +
+               emu::decimal_text(ns * 1'000 / whole, 1, 1) + "% OF THE JOB";
+    };
+    const emu::Ticks wait = b.wait_ns - a.wait_ns;
+    // The rest is the instrument's: the 2250's regeneration figures are read by watching two
+    // regenerations of each picture shown, with the program idle (docs/display-2250.md).
+    const emu::Ticks watched = r.elapsed_ns - std::min(r.elapsed_ns, r.cpu_ns + wait);
+    std::vector<std::string> lines{line("CPU (CHARGED)        ", r.cpu_ns),
+                                   line("WAIT STATE           ", wait),
+                                   line("2250 INSTRUMENT WATCHING", watched)};
+    const char* names[] = {"CHANNEL 0 (MULTIPLEXOR)", "CHANNEL 1 (2314S)     ",
+                           "CHANNEL 2 (2250, 835, TAPES)"};
+    for (std::size_t c = 0; c < b.channel_busy_ns.size(); ++c) {
+        lines.push_back(
+            line(std::string(names[c]) + " BUSY", b.channel_busy_ns[c] - a.channel_busy_ns[c]));
+    }
+    return lines;
+}
+
 // One line an area of core: its length, what it holds at the end and the most it held.
 std::vector<std::string> area_lines(const emu::CoreMap& map) {
     std::vector<std::string> lines;
@@ -456,8 +485,10 @@ MotionJobReport run_motion_job(emu::SystemServices& m, emu::DatasetServices& ser
         ~Restore() { overlays.use_library(library); }
     } restore{overlays, cards};
     const emu::Ticks loads_before = overlays.total_load_ns();
+    const emu::SupervisorCounters counters_before = m.supervisor().counters();
     MotionJobReport report =
         motion_program(m, services, libraries, area, deck, deck_name, options, sink);
+    report.time_shares = share_lines(report, counters_before, m.supervisor().counters());
     report.segment_load_ns = overlays.total_load_ns() - loads_before;
     report.segments = segment_lines(overlays);
     report.groups = group_lines(overlays);

@@ -76,12 +76,13 @@ struct MotionJobReport {
     std::optional<PictureReport> grid;   // FMT12
     std::optional<Playback> playback; // the frames' buffer loads played from the pack (R-V2, R-V3)
     std::vector<FilmReport> film;
-    std::vector<std::string> segments;   // the overlay statistics, one line a segment
-    std::vector<std::string> groups;     // CPU time by routine group, one line a group
-    std::vector<std::string> core_areas; // each area of core: length, use at the end, high water
-    emu::Ticks segment_load_ns = 0;      // the overlay loads during the job
-    emu::Ticks play_ns = 0;              // the PLAY pass, emulated
-    emu::Ticks film_ns = 0;              // the FILM pass
+    std::vector<std::string> segments;    // the overlay statistics, one line a segment
+    std::vector<std::string> groups;      // CPU time by routine group, one line a group
+    std::vector<std::string> core_areas;  // each area of core: length, use at the end, high water
+    std::vector<std::string> time_shares; // the job's time: CPU, waits, each channel busy
+    emu::Ticks segment_load_ns = 0;       // the overlay loads during the job
+    emu::Ticks play_ns = 0;               // the PLAY pass, emulated
+    emu::Ticks film_ns = 0;               // the FILM pass
     emu::Ticks printing_ns = 0;
     emu::Ticks elapsed_ns = 0;
     emu::Ticks cpu_ns = 0;

@@ -140,6 +140,29 @@ std::uint32_t Supervisor::allocate_resident(const std::string& name, std::uint32
     return at;
 }
 
+void Supervisor::wait_until(Ticks when_ns) {
+    if (now() >= when_ns) {
+        return;
+    }
+    charge(Op::SVC, 2); // STIMER and WAIT
+    const Ticks before = now();
+    if (when_ns > now()) {
+        m_loop.run_until(when_ns);
+    }
+    m_counters.wait_ns += now() - before;
+}
+
+void Supervisor::count_channel_busy(std::uint8_t channel, Ticks from, Ticks to) {
+    if (channel >= m_channel_busy_until.size()) {
+        return;
+    }
+    const Ticks start = std::max(from, m_channel_busy_until[channel]);
+    if (to > start) {
+        m_counters.channel_busy_ns[channel] += to - start;
+        m_channel_busy_until[channel] = to;
+    }
+}
+
 OverlaySupervisor& Supervisor::overlays() const {
     if (m_overlays == nullptr) {
         throw std::logic_error("supervisor: no overlay supervisor gates the program's routines");
@@ -271,6 +294,9 @@ void Supervisor::absorb(Request& request, const Csw& csw) {
     // The CSW that describes the channel program is the one with channel end (or the error,
     // or whatever ended the request first); a later device end carries only unit status.
     if (channel_end || channel_error || (ended && r.channel_end_ns == 0)) {
+        if (r.channel_end_ns == 0) {
+            count_channel_busy(r.device.channel(), r.started_ns, now());
+        }
         r.csw = csw;
         r.channel_end_ns = now();
     }
@@ -505,7 +531,7 @@ std::optional<std::string> Supervisor::read_console(std::string_view prompt) {
 }
 
 void Supervisor::serialize(StateArchive& archive) {
-    archive.tag("SUPV", 3);
+    archive.tag("SUPV", 4);
     // Requests and unsolicited status are not kept: a snapshot is taken between requests.
     if (!archive.loading() && (!m_requests.empty() || !m_unsolicited.empty())) {
         throw StateError("supervisor: a snapshot is taken only between I/O requests");
@@ -537,6 +563,10 @@ void Supervisor::serialize(StateArchive& archive) {
     archive.io(m_counters.sense_requests);
     archive.io(m_counters.busy_retries);
     archive.io(m_counters.wait_ns);
+    for (std::size_t c = 0; c < m_counters.channel_busy_ns.size(); ++c) {
+        archive.io(m_counters.channel_busy_ns[c]);
+        archive.io(m_channel_busy_until[c]);
+    }
     m_cpu.serialize(archive);
 }
 

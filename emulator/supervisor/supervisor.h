@@ -73,6 +73,9 @@ struct SupervisorCounters {
     std::uint64_t sense_requests = 0;
     std::uint64_t busy_retries = 0;
     Ticks wait_ns = 0; // CPU in the wait state
+    // Each channel's time with one of the supervisor's channel programs running on it (from
+    // the SIO to channel end; overlapping programs on one channel counted once).
+    std::array<Ticks, 3> channel_busy_ns{};
 };
 
 class Supervisor : public EventSink {
@@ -123,6 +126,9 @@ public:
     // starts it with an interval; timer_expired() tells whether it has passed zero (the
     // external interruption was taken).
     void set_timer(Ticks interval_ns);
+    // The program waits for a time (its next frame's, say): it sets the interval timer for the
+    // rest of the interval and WAITs (two SVCs, charged); the CPU is in the wait state until then.
+    void wait_until(Ticks when_ns);
     std::int32_t timer_word();
     bool timer_expired() const { return m_timer_expired; }
 
@@ -156,6 +162,7 @@ private:
     Request* find(IoRequestId id);
     void finish(Request& request);
     void store_timer_word();
+    void count_channel_busy(std::uint8_t channel, Ticks from, Ticks to);
 
     CoreStorage& m_storage;
     EventLoop& m_loop;
@@ -175,6 +182,7 @@ private:
     std::uint32_t m_resident_next = permanent_area_bytes;
     std::vector<Request> m_requests;
     std::uint32_t m_next_request_id = 0;
+    std::array<Ticks, 3> m_channel_busy_until{}; // the end of the last busy stretch counted
     std::deque<Interruption> m_unsolicited;
     SupervisorCounters m_counters;
     std::uint32_t m_ccw_area = 0;
