@@ -129,6 +129,27 @@ add_test(NAME cli.play_stored_loads
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/play_stored_loads
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/frontend/play_flow.cmake)
 set_tests_properties(cli.play_stored_loads PROPERTIES LABELS cli)
+# Issue 12: the core-budget study, `m44 study overlays --no-film`, over its whole default range:
+# the rows, the first working size, the loads at the smallest and largest areas, the core for
+# arrays, one row against `m44 run`, and its Markdown and SVG (tests/frontend/overlay_study.cmake).
+find_program(XMLLINT_PROGRAM xmllint)
+add_test(NAME cli.overlay_study
+         COMMAND ${CMAKE_COMMAND} -DM44=$<TARGET_FILE:m44>
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/overlay_study
+                 "-DXMLLINT=${XMLLINT_PROGRAM}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/frontend/overlay_study.cmake)
+set_tests_properties(cli.overlay_study PROPERTIES LABELS cli TIMEOUT 180)
+# With the FILM pass, the 835's buffer in the resident region no longer fits once the card
+# loader's CCWs (8 bytes for every 80 of the overlay area) have grown with the area: the job
+# fails there, the table says why, and the study exits 1 (tests/frontend/overlay_study_film.cmake).
+add_test(NAME cli.overlay_study_film_limit
+         COMMAND ${CMAKE_COMMAND} -DM44=$<TARGET_FILE:m44>
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/overlay_study_film
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/frontend/overlay_study_film.cmake)
+set_tests_properties(cli.overlay_study_film_limit PROPERTIES LABELS cli TIMEOUT 120)
+m44_cli_test(study_step_not_a_multiple_of_8 ARGS study overlays --step 1004 EXIT 2
+  STDERR "m44 study overlays: --step 1004: give the step in bytes, a multiple of 8 from 8 to 65536\\n"
+  USAGE study)
 m44_cli_test(play_needs_a_name ARGS play x.2314 EXIT 2
   STDERR "m44 play: needs PACK and NAME\\n" USAGE play)
 add_test(NAME cli.list_job COMMAND m44 list)
