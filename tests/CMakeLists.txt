@@ -139,14 +139,13 @@ add_test(NAME cli.overlay_study
                  "-DXMLLINT=${XMLLINT_PROGRAM}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/frontend/overlay_study.cmake)
 set_tests_properties(cli.overlay_study PROPERTIES LABELS cli TIMEOUT 180)
-# With the FILM pass, the 835's buffer in the resident region no longer fits once the card
-# loader's CCWs (8 bytes for every 80 of the overlay area) have grown with the area: the job
-# fails there, the table says why, and the study exits 1 (tests/frontend/overlay_study_film.cmake).
-add_test(NAME cli.overlay_study_film_limit
+# With the FILM pass, in 8192-byte steps: the job runs at every area, the same loads and times,
+# only the arrays' core falling (tests/frontend/overlay_study_film.cmake).
+add_test(NAME cli.overlay_study_film
          COMMAND ${CMAKE_COMMAND} -DM44=$<TARGET_FILE:m44>
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/overlay_study_film
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/frontend/overlay_study_film.cmake)
-set_tests_properties(cli.overlay_study_film_limit PROPERTIES LABELS cli TIMEOUT 120)
+set_tests_properties(cli.overlay_study_film PROPERTIES LABELS cli TIMEOUT 120)
 m44_cli_test(study_step_not_a_multiple_of_8 ARGS study overlays --step 1004 EXIT 2
   STDERR "m44 study overlays: --step 1004: give the step in bytes, a multiple of 8 from 8 to 65536\\n"
   USAGE study)

@@ -169,9 +169,17 @@ Installation::Installation(const InstallationConfig& config, const HostBindings&
     m_supervisor = std::make_unique<Supervisor>(
         m_storage, m_loop, channels, m_cost_model,
         SupervisorConfig{.console = a.console, .resident_bytes = config.resident_bytes});
-    m_segment_library = std::make_unique<CardSegmentLibrary>(
-        *m_supervisor, *m_reader, a.reader,
-        std::max(config.overlay_bytes, config.overlay_structure.root.bytes()));
+    // The binary-deck loader's CCWs (one a card, in the resident region) for the largest
+    // segment it may read: the structure's largest, or, on a bare machine, the whole area.
+    std::uint32_t largest_segment = config.overlay_bytes;
+    if (!config.overlay_structure.empty()) {
+        largest_segment = config.overlay_structure.root.bytes();
+        for (const OverlaySegmentSpec& segment : config.overlay_structure.segments) {
+            largest_segment = std::max(largest_segment, segment.bytes());
+        }
+    }
+    m_segment_library =
+        std::make_unique<CardSegmentLibrary>(*m_supervisor, *m_reader, a.reader, largest_segment);
     m_overlays = std::make_unique<OverlaySupervisor>(*m_supervisor, *m_segment_library,
                                                      config.overlay_bytes);
     if (!config.overlay_structure.empty()) {
