@@ -8,41 +8,38 @@ namespace emu {
 
 namespace {
 
-// Bytes from the overlay origin to the end of segment i (its fathers' sizes and its own).
-std::uint32_t path_end(const OverlayStructure& s, std::size_t i) {
-    std::uint32_t end = 0;
+// Segment i's path from the root's son down to it, as indexes (a bad father ends it; a loop of
+// fathers is cut where it would repeat).
+std::vector<std::size_t> path_of(const OverlayStructure& s, std::size_t i) {
+    std::vector<std::size_t> path;
     std::set<std::size_t> seen;
     for (std::size_t at = i; seen.insert(at).second;) {
-        const OverlaySegmentSpec& seg = s.segments[at];
-        end += seg.bytes();
+        path.insert(path.begin(), at);
+        const std::string& parent = s.segments[at].parent;
         const auto father =
             std::find_if(s.segments.begin(), s.segments.end(),
-                         [&](const OverlaySegmentSpec& f) { return f.name == seg.parent; });
-        if (seg.parent.empty() || father == s.segments.end()) {
+                         [&](const OverlaySegmentSpec& f) { return f.name == parent; });
+        if (parent.empty() || father == s.segments.end()) {
             break;
         }
         at = static_cast<std::size_t>(father - s.segments.begin());
+    }
+    return path;
+}
+
+// Bytes from the overlay origin to the end of segment i (its fathers' sizes and its own).
+std::uint32_t path_end(const OverlayStructure& s, std::size_t i) {
+    std::uint32_t end = 0;
+    for (const std::size_t at : path_of(s, i)) {
+        end += s.segments[at].bytes();
     }
     return end;
 }
 
 std::string path_names(const OverlayStructure& s, std::size_t i) {
-    std::vector<std::string> names;
-    std::set<std::size_t> seen;
-    for (std::size_t at = i; seen.insert(at).second;) {
-        names.push_back(s.segments[at].name);
-        const auto father =
-            std::find_if(s.segments.begin(), s.segments.end(), [&](const OverlaySegmentSpec& f) {
-                return f.name == s.segments[at].parent;
-            });
-        if (father == s.segments.end()) {
-            break;
-        }
-        at = static_cast<std::size_t>(father - s.segments.begin());
-    }
     std::string text;
-    for (auto it = names.rbegin(); it != names.rend(); ++it) {
-        text += (text.empty() ? "" : " > ") + *it;
+    for (const std::size_t at : path_of(s, i)) {
+        text += (text.empty() ? "" : " > ") + s.segments[at].name;
     }
     return text;
 }
