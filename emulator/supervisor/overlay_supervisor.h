@@ -37,7 +37,7 @@ SegmentImage make_segment_image(std::string_view name, std::uint32_t code_bytes,
                                 std::uint32_t data_bytes = 0);
 
 // What a routine's call costs: the FORTRAN linkage (every call), and the overlay supervisor's
-// look-up when the call goes down the tree or across it (docs/cost-model.md).
+// look-up when the call goes down the tree or comes from outside any routine (docs/cost-model.md).
 std::span<const OpCount> call_linkage_profile();
 std::span<const OpCount> segment_entry_profile();
 
