@@ -3,6 +3,7 @@
 
 #include "animsys/core/array_area.h"
 #include "emulator/supervisor/charged_core.h"
+#include "emulator/supervisor/supervisor.h"
 
 #include <array>
 
@@ -48,6 +49,72 @@ void field_check(const ArrayArea& area, std::uint64_t rows) {
     const std::array<OpCount, 4> per_row{
         {{Op::LH, rows}, {Op::CH, rows}, {Op::BC_not_taken, rows}, {Op::BXLE, rows}}};
     area.supervisor().charge(per_row);
+}
+
+namespace {
+
+// A sequence entry's slots: two in the primary row, three in each continuation row.
+constexpr std::uint64_t slots_of(std::uint64_t rows) {
+    return 3 * rows - 1;
+}
+
+} // namespace
+
+void sequence_decode(emu::Supervisor& supervisor, std::uint64_t rows) {
+    const std::uint64_t more = rows - 1;
+    const std::uint64_t slots = slots_of(rows);
+    const std::array<OpCount, 10> mix{{{Op::IC, 2},
+                                       {Op::CLI, 1 + 2 * more + slots},
+                                       {Op::SLL, 1},
+                                       {Op::L, 1 + slots},
+                                       {Op::LTR, 1},
+                                       {Op::CH, 1},
+                                       {Op::BC_not_taken, 4 + 2 * more + slots},
+                                       {Op::LH, slots},
+                                       {Op::ST, slots},
+                                       {Op::STH, slots}}};
+    supervisor.charge(mix);
+}
+
+void sequence_encode(emu::Supervisor& supervisor, std::uint64_t rows) {
+    const std::uint64_t more = rows - 1;
+    const std::uint64_t slots = slots_of(rows);
+    const std::array<OpCount, 11> mix{{{Op::STC, 2 + more},
+                                       {Op::IC, 1},
+                                       {Op::L, 1 + slots},
+                                       {Op::LTR, 1},
+                                       {Op::CH, 1},
+                                       {Op::BC_not_taken, 3 + slots},
+                                       {Op::MVI, more},
+                                       {Op::LH, slots},
+                                       {Op::ST, slots},
+                                       {Op::STH, slots},
+                                       {Op::CLI, slots}}};
+    supervisor.charge(mix);
+}
+
+void names_compared(emu::Supervisor& supervisor, std::uint64_t names) {
+    if (names == 0) {
+        return;
+    }
+    const std::array<OpCount, 4> mix{
+        {{Op::C, names}, {Op::CH, names}, {Op::BC_not_taken, 2 * names}, {Op::BXLE, names}}};
+    supervisor.charge(mix);
+}
+
+void rows_listed(emu::Supervisor& supervisor, std::uint64_t rows, std::uint64_t kept) {
+    if (rows == 0) {
+        return;
+    }
+    const std::array<OpCount, 8> mix{{{Op::IC, rows},
+                                      {Op::CLI, rows},
+                                      {Op::BC_not_taken, rows},
+                                      {Op::BXLE, rows},
+                                      {Op::L, kept},
+                                      {Op::LH, kept},
+                                      {Op::ST, kept},
+                                      {Op::STH, kept}}};
+    supervisor.charge(mix);
 }
 
 } // namespace anim::charges

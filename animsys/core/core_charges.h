@@ -5,6 +5,10 @@
 
 #include <cstdint>
 
+namespace emu {
+class Supervisor;
+}
+
 namespace anim {
 
 class ArrayArea;
@@ -21,6 +25,25 @@ void copy_out(const ArrayArea& area, std::uint32_t bytes);
 void name_search(const ArrayArea& area, std::uint64_t rows);
 // `rows` rows each checked for one halfword field: per row LH, CH, BC not taken, BXLE.
 void field_check(const ArrayArea& area, std::uint64_t rows);
+
+// The work of the routines that handle host copies of core data (docs/cost-model.md, "The rest
+// of the animation system's work"); each charges `supervisor` the named mix scaled by its count.
+
+// A sequence entry of `rows` rows (1-3) decoded into the program's fields, every field checked:
+// CODE and P (IC, IC), NAME tested for X'FF' (CLI), the code table (SLL, L, LTR), the row count
+// (CH), 4 BC not taken; per continuation row X'FF' and ORD (2 CLI, 2 BC not taken); per slot
+// (3 rows - 1) L, LH, ST, STH and its CLI, BC not taken.
+void sequence_decode(emu::Supervisor& supervisor, std::uint64_t rows);
+// The same entry encoded into its rows: STC of CODE and P, IC, the code table (L, LTR), the
+// row count (CH), 3 BC not taken; per continuation row MVI X'FF' and STC of ORD; per slot as
+// the decode.
+void sequence_encode(emu::Supervisor& supervisor, std::uint64_t rows);
+// `names` six-character names compared with one held in registers: C, CH, 2 BC not taken, BXLE
+// a name (the array routines' name search).
+void names_compared(emu::Supervisor& supervisor, std::uint64_t names);
+// `rows` rows whose kind byte is tested and, for `kept` of them, the name moved into a list:
+// per row IC, CLI, BC not taken, BXLE; per name kept L, LH, ST, STH.
+void rows_listed(emu::Supervisor& supervisor, std::uint64_t rows, std::uint64_t kept);
 
 } // namespace charges
 } // namespace anim

@@ -567,8 +567,9 @@ int SequenceTable::insert(const SequenceEntry& entry) {
     const Entry called(area(), Group::array_io);
     charges::header(area());
     charges::name_search(area(), rows_used());
-    charges::row_store(area(), static_cast<std::uint32_t>(encode(entry).size()));
     const std::vector<std::uint8_t> rows = encode(entry);
+    charges::sequence_encode(area().supervisor(), rows.size() / sequence_row_bytes);
+    charges::row_store(area(), static_cast<std::uint32_t>(rows.size()));
     if (row_of(entry.name) != 0) {
         throw ArrayError(what() + ": sequence " + entry.name + " is already in the table");
     }
@@ -609,9 +610,10 @@ std::optional<SequenceEntry> SequenceTable::find(std::string_view name) const {
     const std::uint8_t code = area().storage().load_u8(row_address(r) + 6);
     const std::uint8_t p = area().storage().load_u8(row_address(r) + 7);
     const CodeSpec* spec = spec_of(code);
-    const int k = spec == nullptr ? 1 : sequence_rows(spec->code, p_value(*spec, p));
-    return decode_at(rows_bytes(r, std::min(k, rows_used() - r + 1)),
-                     Where{.prefix = what() + ": ", .first_row = r});
+    const int k = std::min(spec == nullptr ? 1 : sequence_rows(spec->code, p_value(*spec, p)),
+                           rows_used() - r + 1);
+    charges::sequence_decode(area().supervisor(), static_cast<std::uint64_t>(k));
+    return decode_at(rows_bytes(r, k), Where{.prefix = what() + ": ", .first_row = r});
 }
 
 void SequenceTable::remove(std::string_view name) {
@@ -639,6 +641,7 @@ std::vector<SequenceEntry> SequenceTable::entries() const {
         const CodeSpec* spec = spec_of(code);
         const int k = std::min(spec == nullptr ? 1 : sequence_rows(spec->code, p_value(*spec, p)),
                                rows_used() - r + 1);
+        charges::sequence_decode(area().supervisor(), static_cast<std::uint64_t>(k));
         list.push_back(decode_at(rows_bytes(r, k), Where{.prefix = what() + ": ", .first_row = r}));
         r += k;
     }

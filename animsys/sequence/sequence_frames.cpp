@@ -6,8 +6,8 @@
 // its descriptor (sequence_kinds.h), the structural edit sequence_frames_structural.cpp.
 #include "animsys/sequence/sequence_frames.h"
 
+#include "animsys/core/core_charges.h"
 #include "animsys/core/routines.h"
-
 #include "animsys/picture/inbetween.h"
 #include "animsys/picture/spic_ops.h"
 #include "animsys/picture/upic_ops.h"
@@ -265,6 +265,7 @@ std::size_t State::read_node(const std::string& name, const std::string& by,
     for (const Bytes& r : libraries.fetch_sequence(name)) {
         bytes.insert(bytes.end(), r.begin(), r.end());
     }
+    charges::sequence_decode(area.supervisor(), bytes.size() / sequence_row_bytes);
     const SequenceEntry read = decode(bytes);
     if (!table) {
         table = SequenceTable::create(area, temp_name(), 4).handle();
@@ -281,14 +282,21 @@ std::size_t State::read_node(const std::string& name, const std::string& by,
 std::size_t State::resolve(const std::string& name, std::vector<std::string>& chain,
                            const Node* referrer) {
     const std::string by = referrer ? referrer->where() + ": " : "";
-    if (std::find(chain.begin(), chain.end(), name) != chain.end()) {
+    // The name compared with the chain so far (a loop) and then with the nodes already made,
+    // each search stopping at the first equal name.
+    const auto looped = std::find(chain.begin(), chain.end(), name);
+    if (looped != chain.end()) {
+        charges::names_compared(area.supervisor(),
+                                static_cast<std::uint64_t>(looped - chain.begin()) + 1);
         throw emu::InputError(by + "THE CHAIN " + joined(chain, name) + " LOOPS");
     }
     for (std::size_t i = 0; i < nodes.size(); ++i) {
         if (nodes[i]->name == name) {
+            charges::names_compared(area.supervisor(), chain.size() + i + 1);
             return i;
         }
     }
+    charges::names_compared(area.supervisor(), chain.size() + nodes.size());
     const std::size_t at = read_node(name, by, chain, referrer != nullptr);
     const SequenceEntry e = entry(*nodes[at]);
     chain.push_back(name);

@@ -3,6 +3,7 @@
 // work area, compaction with stable handles, CORE FULL, and the CPU time of a copy. Every byte is
 // checked through CoreStorage.
 #include "animsys/core/array_area.h"
+#include "animsys/core/core_charges.h"
 #include "tests/support/animsys_area.h"
 #include "tests/support/test_installation.h"
 
@@ -311,6 +312,33 @@ TEST(ArrayArea, CoreMapTextAndTheInstallationsCoreMapShowTheArrays) {
     const auto map_area = t.installation.machine->supervisor().core_map().find("array area");
     ASSERT_TRUE(map_area.has_value());
     EXPECT_EQ(map_area->used, 224U);
+}
+
+// The mixes motion mapping's match, node_names and segment_names, the chain's resolve and the
+// structural secondaries charge (docs/cost-model.md, "The rest of the animation system's
+// work"): 5 names compared at C, CH, 2 BC not taken, BXLE; 4 rows tested at IC, CLI, BC not
+// taken, BXLE, 3 of their names kept at L, LH, ST, STH; nothing for no names.
+TEST(CoreCharges, NamesComparedAndRowsListedChargeTheirMix) {
+    Area t;
+    emu::Supervisor& sup = t.installation.machine->supervisor();
+    const emu::Model44CostModel& model = t.installation.machine->cost_model();
+    const auto ns = [&](emu::Op op) { return model.time_of(op); };
+    emu::Ticks before = sup.cpu().total_ns();
+    charges::names_compared(sup, 5);
+    EXPECT_EQ(
+        sup.cpu().total_ns() - before,
+        5 * (ns(emu::Op::C) + ns(emu::Op::CH) + 2 * ns(emu::Op::BC_not_taken) + ns(emu::Op::BXLE)));
+    EXPECT_EQ(sup.cpu().total_ns() - before, 37'500);
+    before = sup.cpu().total_ns();
+    charges::rows_listed(sup, 4, 3);
+    EXPECT_EQ(
+        sup.cpu().total_ns() - before,
+        4 * (ns(emu::Op::IC) + ns(emu::Op::CLI) + ns(emu::Op::BC_not_taken) + ns(emu::Op::BXLE)) +
+            3 * (ns(emu::Op::L) + ns(emu::Op::LH) + ns(emu::Op::ST) + ns(emu::Op::STH)));
+    EXPECT_EQ(sup.cpu().total_ns() - before, 48'500);
+    before = sup.cpu().total_ns();
+    charges::names_compared(sup, 0);
+    EXPECT_EQ(sup.cpu().total_ns(), before);
 }
 
 } // namespace

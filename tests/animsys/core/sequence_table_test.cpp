@@ -3,6 +3,7 @@
 // its message, and the in-core table (header, append, growth by copy, find, remove, library
 // form).
 #include "animsys/core/sequence_table.h"
+#include "emulator/supervisor/overlay_supervisor.h"
 #include "tests/support/animsys_area.h"
 #include "tests/support/test_installation.h"
 
@@ -262,6 +263,47 @@ TEST(SequenceTable, RQ2InsertGrowsByCopyFindAndRemove) {
     EXPECT_EQ(t.bytes(table.row_address(1), 40), encode(csc));
     EXPECT_EQ(t.bytes(table.row_address(3), 20), Bytes(20, 0));
     EXPECT_THROW(table.remove("MANRUN"), ArrayError);
+}
+
+// What decoding an entry of 1 or 2 rows charges (docs/cost-model.md, "The rest of the
+// animation system's work"): 2 IC, CLI, SLL, L, LTR, CH and 4 BC not taken; per continuation
+// row 2 CLI and 2 BC not taken; per slot L, LH, ST, STH, CLI and a BC not taken.
+emu::Ticks decode_ns(const emu::Model44CostModel& model, std::uint64_t rows) {
+    const std::uint64_t slots = 3 * rows - 1;
+    const auto t = [&](emu::Op op) { return model.time_of(op); };
+    return 2 * t(emu::Op::IC) + t(emu::Op::CLI) + t(emu::Op::SLL) + t(emu::Op::L) +
+           t(emu::Op::LTR) + t(emu::Op::CH) + 4 * t(emu::Op::BC_not_taken) +
+           (rows - 1) * 2 * (t(emu::Op::CLI) + t(emu::Op::BC_not_taken)) +
+           slots * (t(emu::Op::L) + t(emu::Op::LH) + t(emu::Op::ST) + t(emu::Op::STH) +
+                    t(emu::Op::CLI) + t(emu::Op::BC_not_taken));
+}
+
+// R-Q2: an entry read from the in-core table is decoded by the program, charged by its rows;
+// find adds the header check and the name search over the rows used.
+TEST(SequenceTable, RQ2FindAndEntriesChargeTheDecodeOfEachEntry) {
+    Area t;
+    SequenceTable table = SequenceTable::create(t.area, "SEQTAB", 4);
+    (void)table.insert(SequenceEntry::spst("MANRUN", "MAN", "RUN", 2));
+    const SequenceEntry csc =
+        SequenceEntry::concatenation(SequenceCode::CSC, "MRUNHT", {"MANRUN", "HDTURN", "WAVE"});
+    (void)table.insert(csc); // rows 2-3
+    emu::Supervisor& sup = t.installation.machine->supervisor();
+    const emu::Model44CostModel& model = t.installation.machine->cost_model();
+    EXPECT_EQ(decode_ns(model, 1), 36'250);
+    EXPECT_EQ(decode_ns(model, 2), 72'500);
+    const emu::Ticks call =
+        model.cost_of(emu::call_linkage_profile()) + model.cost_of(emu::segment_entry_profile());
+    const auto t_of = [&](emu::Op op) { return model.time_of(op); };
+    const emu::Ticks header =
+        4 * t_of(emu::Op::LH) + 2 * t_of(emu::Op::CH) + 2 * t_of(emu::Op::BC_not_taken);
+    const emu::Ticks search = 3 * (t_of(emu::Op::C) + t_of(emu::Op::CH) +
+                                   2 * t_of(emu::Op::BC_not_taken) + t_of(emu::Op::BXLE));
+    emu::Ticks before = sup.cpu().total_ns();
+    EXPECT_EQ(table.find("MRUNHT"), csc);
+    EXPECT_EQ(sup.cpu().total_ns() - before, call + header + search + decode_ns(model, 2));
+    before = sup.cpu().total_ns();
+    EXPECT_EQ(table.entries().size(), 2U);
+    EXPECT_EQ(sup.cpu().total_ns() - before, call + decode_ns(model, 1) + decode_ns(model, 2));
 }
 
 TEST(SequenceTable, LibraryFormRoundTripsAndLoadChecksEveryRow) {

@@ -141,9 +141,21 @@ TEST_F(SequenceFramesTest, RQ1RQ3SpstRunHas21FramesAndItsKeyFramesAreComputeFram
     EXPECT_TRUE(run.structured());
     const SpicArray man(area, handle_of(ArrayKind::spic, "MAN"));
     const AngleTable table(area, handle_of(ArrayKind::angle_table, "RUNA"));
-    // The emulated CPU time charged for each key frame (deterministic, as every emulated time).
-    const std::array<emu::Ticks, 6> key_cpu_ns{39'574'610, 45'789'170, 53'049'480,
-                                               53'156'040, 53'162'600, 53'069'160};
+    // The emulated CPU time charged for each key frame (deterministic, as every emulated time),
+    // with, for every frame, RUN's one-row entry decoded from the in-core table
+    // (docs/cost-model.md, "The rest of the animation system's work"): 2 IC, CLI, SLL, L, LTR, CH,
+    // 4 BC not taken, and per slot L, LH, ST, STH, CLI and a BC not taken, 36,250 ns.
+    const emu::Model44CostModel& model = t.machine->cost_model();
+    const auto ns = [&](emu::Op op) { return model.time_of(op); };
+    const emu::Ticks decode = 2 * ns(emu::Op::IC) + ns(emu::Op::CLI) + ns(emu::Op::SLL) +
+                              ns(emu::Op::L) + ns(emu::Op::LTR) + ns(emu::Op::CH) +
+                              4 * ns(emu::Op::BC_not_taken) +
+                              2 * (ns(emu::Op::L) + ns(emu::Op::LH) + ns(emu::Op::ST) +
+                                   ns(emu::Op::STH) + ns(emu::Op::CLI) + ns(emu::Op::BC_not_taken));
+    EXPECT_EQ(decode, 36'250);
+    const std::array<emu::Ticks, 6> key_cpu_ns{39'574'610 + decode, 45'789'170 + decode,
+                                               53'049'480 + decode, 53'156'040 + decode,
+                                               53'162'600 + decode, 53'069'160 + decode};
     for (int key = 1; key <= 6; ++key) {
         const SequenceFrame f = run.frame(1 + 4 * (key - 1), "F");
         EXPECT_EQ(f.how.rfind("KEY FRAME " + std::to_string(key), 0), 0U) << f.how;
