@@ -8,14 +8,16 @@
 // Everything is checked before the first library write.
 #include "animsys/sequence/convert.h"
 
-#include "animsys/core/routines.h"
-
+#include "animsys/core/core_charges.h"
 #include "animsys/core/frame_set.h"
+#include "animsys/core/routines.h"
 #include "animsys/sequence/sequence_frames_internal.h"
 #include "animsys/sequence/sequence_kinds.h"
 #include "emulator/core/error.h"
+#include "emulator/supervisor/charged_core.h"
 
 #include <algorithm>
+#include <array>
 #include <map>
 
 namespace anim {
@@ -27,8 +29,10 @@ std::string trimmed(const std::string& s) {
     return end == std::string::npos ? std::string() : s.substr(0, end + 1);
 }
 
-std::vector<Bytes> rows_of(const SequenceEntry& e) {
+// The converted entry encoded (its fields checked and stored into its rows).
+std::vector<Bytes> rows_of(emu::Supervisor& supervisor, const SequenceEntry& e) {
     const std::vector<std::uint8_t> bytes = encode(e);
+    charges::sequence_encode(supervisor, bytes.size() / sequence_row_bytes);
     std::vector<Bytes> rows;
     for (std::size_t at = 0; at < bytes.size(); at += sequence_row_bytes) {
         rows.emplace_back(bytes.begin() + static_cast<std::ptrdiff_t>(at),
@@ -64,8 +68,21 @@ struct Kept {
 // principal node, rows renumbered 2.. (prefix and free rows dropped), UPIC nodes KIND X'03'
 // with AREF 0 (their arrays are in the item, named A = the frame set), labels X'01', HFN kept,
 // NA = NU, CP = 0. Two frames have the same structure exactly when these bytes are equal.
-Bytes canonical_tree(const SpicArray& t) {
+// What a FORTRAN routine building that image executes per node: the name (L, LH, ST, STH),
+// the old row's number kept in a renumbering table (STH, BXLE), father, son and brother mapped
+// through it (LH, AR, LH, STH each), HFN (LH, STH), KIND (IC, STC) and the loop's BXLE.
+Bytes canonical_tree(emu::Supervisor& supervisor, const SpicArray& t) {
     const std::vector<SpicNode> nodes = t.nodes();
+    const std::uint64_t n = nodes.size();
+    const std::array<emu::OpCount, 8> per_node{{{emu::Op::L, n},
+                                                {emu::Op::LH, 8 * n},
+                                                {emu::Op::ST, n},
+                                                {emu::Op::STH, 6 * n},
+                                                {emu::Op::AR, 3 * n},
+                                                {emu::Op::IC, n},
+                                                {emu::Op::STC, n},
+                                                {emu::Op::BXLE, 2 * n}}};
+    supervisor.charge(per_node);
     std::map<int, int> row_of;
     int next = SpicArray::principal_row;
     for (const SpicNode& n : nodes) {
@@ -109,10 +126,28 @@ std::string temp_tree_name(ArrayArea& area, int& temps) {
 }
 
 // The tree of a frame: one of the distinct trees kept, or a new one (loaded, so checked).
+// Each kept tree is compared with it as a FORTRAN loop would: the lengths (LH, CH, BC), then,
+// when they agree, a word at a time (L, C, BC not taken, BXLE) up to the first that differs.
 int tree_index(Kept& kept, const SpicArray& tree) {
-    const Bytes b = canonical_tree(tree);
+    emu::Supervisor& supervisor = kept.area.supervisor();
+    const Bytes b = canonical_tree(supervisor, tree);
     for (std::size_t i = 0; i < kept.trees.size(); ++i) {
-        if (tree_bytes(kept.area, kept.trees[i]) == b) {
+        const Bytes kept_tree = tree_bytes(kept.area, kept.trees[i]);
+        std::uint64_t words = 0;
+        if (kept_tree.size() == b.size()) {
+            const auto at = std::mismatch(b.begin(), b.end(), kept_tree.begin()).first;
+            words = std::min<std::uint64_t>(static_cast<std::uint64_t>(at - b.begin()) / 4 + 1,
+                                            b.size() / 4);
+        }
+        const std::array<emu::OpCount, 7> compare{{{emu::Op::LH, 1},
+                                                   {emu::Op::CH, 1},
+                                                   {emu::Op::BC_taken, 1},
+                                                   {emu::Op::L, words},
+                                                   {emu::Op::C, words},
+                                                   {emu::Op::BC_not_taken, words},
+                                                   {emu::Op::BXLE, words}}};
+        supervisor.charge(compare);
+        if (kept_tree == b) {
             ++kept.uses[i];
             return static_cast<int>(i);
         }
@@ -145,6 +180,7 @@ Bytes assemble(Kept& kept, bool structured, int& own_trees) {
         shared = tree_bytes(area, kept.trees[shared_at]);
     }
     own_trees = 0;
+    std::vector<std::uint32_t> own_tree_bytes;
     for (std::size_t k = 0; k < kept.frames.size(); ++k) {
         const CompletedPicture& p = kept.frames[k];
         Bytes f;
@@ -159,6 +195,7 @@ Bytes assemble(Kept& kept, bool structured, int& own_trees) {
                     order.push_back(trimmed(c6_text(std::span(tree).subspan(at, 6))));
                 }
             }
+            charges::rows_listed(area.supervisor(), tree.size() / spic_row_bytes - 1, order.size());
             if (order.size() != p.parts.size()) {
                 throw ArrayError("frame " + std::to_string(k + 1) + " has " +
                                  std::to_string(p.parts.size()) + " UPIC arrays but its tree " +
@@ -168,10 +205,15 @@ Bytes assemble(Kept& kept, bool structured, int& own_trees) {
             put_u16(f, 2, static_cast<std::uint16_t>(order.size()));
             if (t != shared_at) {
                 append(f, tree);
+                own_tree_bytes.push_back(static_cast<std::uint32_t>(tree.size()));
                 ++own_trees;
             }
             for (const std::string& b : order) {
                 const PicturePart* part = seq::part_of(p, b);
+                charges::names_compared(
+                    area.supervisor(), part == nullptr
+                                           ? p.parts.size()
+                                           : static_cast<std::uint64_t>(part - p.parts.data()) + 1);
                 if (part == nullptr) {
                     throw ArrayError("frame " + std::to_string(k + 1) + " has no array for node " +
                                      b);
@@ -188,6 +230,15 @@ Bytes assemble(Kept& kept, bool structured, int& own_trees) {
     append(item, shared);
     for (const Bytes& f : frames) {
         append(item, f);
+    }
+    // The item is built in the output buffer. The arrays' moves out of the array area are
+    // charged by item_bytes; what is left is the shared tree moved in and each frame's header
+    // word stored (ST), with its own tree moved in when it has one.
+    emu::ChargedCore core(area.supervisor());
+    core.charge_move(static_cast<std::uint32_t>(shared.size()), true);
+    area.supervisor().charge(emu::Op::ST, frames.size());
+    for (const std::uint32_t tree : own_tree_bytes) {
+        core.charge_move(tree, true);
     }
     return item;
 }
@@ -267,7 +318,8 @@ std::string Conversion::text() const {
 namespace {
 
 // Checks first: the names, the entry and its code, the frame set's name. Returns the entry.
-SequenceEntry checked_entry(Libraries& libraries, Conversion& c, const std::string& who) {
+SequenceEntry checked_entry(emu::Supervisor& supervisor, Libraries& libraries, Conversion& c,
+                            const std::string& who) {
     try {
         (void)c6_name(c.sequence);
         (void)c6_name(c.frame_set);
@@ -281,6 +333,7 @@ SequenceEntry checked_entry(Libraries& libraries, Conversion& c, const std::stri
     for (const Bytes& r : libraries.fetch_sequence(c.sequence)) {
         bytes.insert(bytes.end(), r.begin(), r.end());
     }
+    charges::sequence_decode(supervisor, bytes.size() / sequence_row_bytes);
     const SequenceEntry old = decode(bytes);
     c.from = old.code;
     if (seq::kind_of(c.from).convert == seq::ConvertAs::refused) {
@@ -475,7 +528,7 @@ Conversion convert_to_primary(ArrayArea& area, Libraries& libraries, std::string
     c.sequence = std::string(sequence);
     c.frame_set = frame_set.empty() ? c.sequence : std::string(frame_set);
     const std::string who = "CONVERT SEQUENCE " + c.sequence;
-    const SequenceEntry old = checked_entry(libraries, c, who);
+    const SequenceEntry old = checked_entry(sup, libraries, c, who);
 
     // Every frame into core (R-Q1's "potential pictures" made actual), the interpreter's way.
     Bytes item;
@@ -497,7 +550,7 @@ Conversion convert_to_primary(ArrayArea& area, Libraries& libraries, std::string
         made = rewritten(c, old, *state.nodes[0]);
         c.item_bytes = static_cast<std::uint32_t>(item.size());
     } // the kept frames and what the interpreter read are freed here: core as it was
-    const std::vector<Bytes> rows = rows_of(made);
+    const std::vector<Bytes> rows = rows_of(sup, made);
     const std::vector<ItemRef> held =
         held_references(libraries, old, ItemRef{IndexId::seq, c.sequence, ""});
     file_conversion(libraries, c, item, rows);

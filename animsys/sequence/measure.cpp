@@ -1,13 +1,14 @@
 // R-Q5, measuring an angle table from a sequence's frames; see measure.h.
 #include "animsys/sequence/measure.h"
 
+#include "animsys/core/core_charges.h"
 #include "animsys/core/routines.h"
-
 #include "animsys/picture/spic_ops.h"
 #include "animsys/picture/upic_ops.h"
 #include "animsys/sequence/sequence_frames.h"
 #include "emulator/core/error.h"
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <string>
@@ -15,6 +16,11 @@
 namespace anim {
 
 namespace {
+
+// An angle brought into (-180, 180] by a FORTRAN routine: the difference formed (SE), tested
+// against 180 and -180 (2 CE, 2 BC not taken, the usual case needing no turn).
+constexpr std::array<emu::OpCount, 3> normalise_profile{
+    {{emu::Op::SE, 1}, {emu::Op::CE, 2}, {emu::Op::BC_not_taken, 2}}};
 
 double normalised(double degrees) {
     while (degrees > 180.0) {
@@ -32,6 +38,7 @@ AngleTable measure_angle_table(ArrayArea& area, Libraries& libraries, std::strin
                                const SpicArray& base, std::string_view table_name,
                                const std::vector<int>& frames, const AngleTable* states) {
     const Entry called(area, Group::measure);
+    emu::Supervisor& supervisor = area.supervisor();
     SequenceFrames seq(area, libraries, sequence);
     std::vector<int> columns = frames;
     if (columns.empty()) {
@@ -75,6 +82,13 @@ AngleTable measure_angle_table(ArrayArea& area, Libraries& libraries, std::strin
                 for (const PicturePart& p : f.picture.parts) {
                     part = p.b == n.name ? &p : part;
                 }
+                // The frame's parts searched by name up to the node's (all of them if absent).
+                charges::names_compared(
+                    supervisor,
+                    part == nullptr
+                        ? f.picture.parts.size()
+                        : static_cast<std::uint64_t>(part - f.picture.parts.data()) + 1);
+                supervisor.charge(normalise_profile);
                 if (!part) {
                     free_picture(area, f.picture);
                     throw emu::InputError("MEASURE " + std::string(sequence) + ", FRAME " +
@@ -87,6 +101,7 @@ AngleTable measure_angle_table(ArrayArea& area, Libraries& libraries, std::strin
                 if (n.row != SpicArray::principal_row) {
                     const int owner = spic_ops::hinge_owner(base, n.row);
                     if (!is_free(base.node(owner).name)) {
+                        supervisor.charge(normalise_profile);
                         own = normalised(phi[n.row] - phi[owner]);
                     }
                 }

@@ -1,9 +1,9 @@
 // Motion mapping by sub-picture names; see motion_mapping.h.
 #include "animsys/sequence/motion_mapping.h"
 
-#include "animsys/core/routines.h"
-
 #include "animsys/core/angle_table.h"
+#include "animsys/core/core_charges.h"
+#include "animsys/core/routines.h"
 #include "animsys/core/sequence_table.h"
 #include "animsys/core/spic_array.h"
 #include "emulator/core/error.h"
@@ -14,12 +14,13 @@ namespace anim {
 
 namespace {
 
-SequenceEntry entry_of(Libraries& libraries, std::string_view name) {
+SequenceEntry entry_of(emu::Supervisor& supervisor, Libraries& libraries, std::string_view name) {
     const std::vector<Bytes> rows = libraries.fetch_sequence(std::string(name));
     std::vector<std::uint8_t> bytes;
     for (const Bytes& row : rows) {
         bytes.insert(bytes.end(), row.begin(), row.end());
     }
+    charges::sequence_decode(supervisor, bytes.size() / sequence_row_bytes);
     return decode(bytes);
 }
 
@@ -49,7 +50,7 @@ namespace {
 
 // The names, the source (an SPST or SPSB: its angle table), the new name and the target SPIC
 // checked before anything is read into core. Returns the source's entry.
-SequenceEntry checked_source(Libraries& libraries, MotionMapping& m) {
+SequenceEntry checked_source(ArrayArea& area, Libraries& libraries, MotionMapping& m) {
     for (const std::string& name : {m.source, m.target_spic, m.sequence}) {
         try {
             (void)c6_name(name);
@@ -64,7 +65,7 @@ SequenceEntry checked_source(Libraries& libraries, MotionMapping& m) {
     if (libraries.find(IndexId::seq, m.sequence)) {
         refuse(m, "SEQUENCE " + m.sequence + " IS ALREADY IN THE LIBRARY");
     }
-    const SequenceEntry from = entry_of(libraries, m.source);
+    const SequenceEntry from = entry_of(area.supervisor(), libraries, m.source);
     int angle_slot = 0;
     if (from.code == SequenceCode::SPST) {
         angle_slot = 2;
@@ -92,11 +93,13 @@ std::vector<std::string> node_names(ArrayArea& area, Libraries& libraries,
         SpicArray& spic;
         ~Freed() { spic.free_arrays(); }
     } freed{spic};
-    for (const SpicNode& n : spic.nodes()) {
+    const std::vector<SpicNode> all = spic.nodes();
+    for (const SpicNode& n : all) {
         if (n.kind == SpicRowKind::upic || n.kind == SpicRowKind::frame_set) {
             nodes.push_back(n.name);
         }
     }
+    charges::rows_listed(area.supervisor(), all.size(), nodes.size());
     return nodes;
 }
 
@@ -115,22 +118,37 @@ std::vector<std::string> segment_names(ArrayArea& area, Libraries& libraries,
             rows.push_back(table.name(r));
         }
     }
+    charges::rows_listed(area.supervisor(), static_cast<std::uint64_t>(table.rows_used()),
+                         rows.size());
     return rows;
 }
 
-void match(MotionMapping& m, const std::vector<std::string>& nodes,
+// The names compared by a search of `list` for `name` that stops at the first equal one.
+std::uint64_t compared(const std::vector<std::string>& list, const std::string& name) {
+    const auto at = std::find(list.begin(), list.end(), name);
+    return static_cast<std::uint64_t>(at - list.begin()) + (at == list.end() ? 0 : 1);
+}
+
+void match(emu::Supervisor& supervisor, MotionMapping& m, const std::vector<std::string>& nodes,
            const std::vector<std::string>& rows) {
+    std::uint64_t names = 0;
     for (const std::string& row : rows) {
+        names += compared(nodes, row);
         (std::find(nodes.begin(), nodes.end(), row) != nodes.end() ? m.matched : m.unmatched_rows)
             .push_back(row);
     }
     for (const std::string& node : nodes) {
-        if (std::find(rows.begin(), rows.end(), node) == rows.end() &&
-            std::find(m.unmoved_nodes.begin(), m.unmoved_nodes.end(), node) ==
-                m.unmoved_nodes.end()) {
+        names += compared(rows, node);
+        if (std::find(rows.begin(), rows.end(), node) != rows.end()) {
+            continue;
+        }
+        names += compared(m.unmoved_nodes, node);
+        if (std::find(m.unmoved_nodes.begin(), m.unmoved_nodes.end(), node) ==
+            m.unmoved_nodes.end()) {
             m.unmoved_nodes.push_back(node);
         }
     }
+    charges::names_compared(supervisor, names);
     if (m.matched.empty()) {
         refuse(m, "NO ROW OF ANGLE TABLE " + m.angle_table + " NAMES A SUB-PICTURE OF " +
                       m.target_spic);
@@ -138,10 +156,12 @@ void match(MotionMapping& m, const std::vector<std::string>& nodes,
 }
 
 // The new SPST filed, its references raised first.
-void file_mapping(Libraries& libraries, const MotionMapping& m, const SequenceEntry& from) {
+void file_mapping(emu::Supervisor& supervisor, Libraries& libraries, const MotionMapping& m,
+                  const SequenceEntry& from) {
     const SequenceEntry made =
         SequenceEntry::spst(m.sequence, m.target_spic, m.angle_table, from.p);
     const std::vector<std::uint8_t> bytes = encode(made);
+    charges::sequence_encode(supervisor, bytes.size() / sequence_row_bytes);
     std::vector<Bytes> entry_rows;
     for (std::size_t at = 0; at < bytes.size(); at += sequence_row_bytes) {
         entry_rows.emplace_back(bytes.begin() + static_cast<std::ptrdiff_t>(at),
@@ -172,11 +192,11 @@ MotionMapping map_motion(ArrayArea& area, Libraries& libraries, std::string_view
     m.source = std::string(source);
     m.target_spic = std::string(target_spic);
     m.sequence = std::string(new_name);
-    const SequenceEntry from = checked_source(libraries, m);
+    const SequenceEntry from = checked_source(area, libraries, m);
     const std::vector<std::string> nodes = node_names(area, libraries, m.target_spic);
     const std::vector<std::string> rows = segment_names(area, libraries, m.angle_table);
-    match(m, nodes, rows);
-    file_mapping(libraries, m, from);
+    match(area.supervisor(), m, nodes, rows);
+    file_mapping(area.supervisor(), libraries, m, from);
     return m;
 }
 

@@ -8,12 +8,14 @@
 // "new pointers in the tree structure" (l. 3206-3210); its parts are the base frame's arrays
 // and copies of the added ones, translated so that each added pivot lies on its hinge. What each
 // code grafts where is its descriptor's (sequence_kinds_structural.cpp).
+#include "animsys/core/core_charges.h"
 #include "animsys/picture/spic_ops.h"
 #include "animsys/picture/upic_ops.h"
 #include "animsys/sequence/sequence_frames_internal.h"
 #include "emulator/core/error.h"
 
 #include <algorithm>
+#include <array>
 #include <set>
 
 namespace anim::seq {
@@ -31,6 +33,21 @@ int emit(SpicArray& to, int father, const std::string& b, const std::string& a, 
     }
     return a.empty() ? to.add_standalone_son(father, b, hinge) : to.add_son(father, b, a, hinge);
 }
+
+// The search a FORTRAN routine makes of a list of names up to the one found at `found_at`, or
+// over all of it when the name is not there (-1).
+std::uint64_t searched(std::size_t size, std::ptrdiff_t found_at) {
+    return found_at < 0 ? size : static_cast<std::uint64_t>(found_at) + 1;
+}
+
+// A base row renumbered into the new tree: the skip test (CLI, BC not taken), the father's
+// new row through the renumbering table (LH, AR, LH), the row's own entry stored (STH), BXLE.
+constexpr std::array<emu::OpCount, 6> renumber_profile{{{emu::Op::CLI, 1},
+                                                        {emu::Op::BC_not_taken, 1},
+                                                        {emu::Op::LH, 2},
+                                                        {emu::Op::AR, 1},
+                                                        {emu::Op::STH, 1},
+                                                        {emu::Op::BXLE, 1}}};
 
 } // namespace
 
@@ -152,6 +169,7 @@ int FrameEdit::put_graft(int father) {
 void FrameEdit::emit_tree() {
     std::map<int, int> m; // base row -> new row
     for (const SpicNode& b : m_t.nodes()) {
+        m_area.supervisor().charge(renumber_profile);
         const bool replaced =
             b.row == m_x.row && (m_what == Edit::replace_node || m_what == Edit::replace_branch);
         if (m_skip.count(b.row) != 0 && !replaced) {
@@ -174,7 +192,14 @@ void FrameEdit::emit_tree() {
 // The arrays of a frame are named by B: B names must differ.
 void FrameEdit::check_names() const {
     std::set<std::string> names;
-    for (const SpicNode& v : m_n->nodes()) {
+    const std::vector<SpicNode> nodes = m_n->nodes();
+    // Each UPIC node's name compared with those of the ones before it: n(n - 1)/2 names.
+    const auto upics = static_cast<std::uint64_t>(std::count_if(
+        nodes.begin(), nodes.end(), [](const SpicNode& v) { return upic_node(v.kind); }));
+    charges::rows_listed(m_area.supervisor(), nodes.size(), upics);
+    charges::names_compared(m_area.supervisor(),
+                            upics * (upics - std::min<std::uint64_t>(upics, 1)) / 2);
+    for (const SpicNode& v : nodes) {
         if (upic_node(v.kind) && !names.insert(v.name).second) {
             throw emu::InputError(m_who + ": SUB-PICTURE " + v.name +
                                   " WOULD BE IN THE FRAME TWICE");
@@ -189,6 +214,10 @@ void FrameEdit::keep_base_parts(Built& base) const {
         const auto stays = std::find_if(m_from_base.begin(), m_from_base.end(), [&](const auto& r) {
             return m_t.node(r.second).name == p.b;
         });
+        charges::names_compared(
+            m_area.supervisor(),
+            searched(m_from_base.size(),
+                     stays == m_from_base.end() ? -1 : std::distance(m_from_base.begin(), stays)));
         if (stays != m_from_base.end()) {
             kept.parts.push_back(p);
         } else {
@@ -200,13 +229,24 @@ void FrameEdit::keep_base_parts(Built& base) const {
 
 // The result's parts in the new tree's order: the base's own arrays, copies of the graft's.
 void FrameEdit::make_parts(const Built& base, Built& out) {
-    for (const SpicNode& v : m_n->nodes()) {
+    const std::vector<SpicNode> nodes = m_n->nodes();
+    charges::rows_listed(m_area.supervisor(), nodes.size(), 0);
+    // The part of a node searched for by name in the frame's parts.
+    const auto search = [&](const CompletedPicture& picture, const PicturePart* found) {
+        charges::names_compared(
+            m_area.supervisor(),
+            searched(picture.parts.size(), found == nullptr ? -1 : found - picture.parts.data()));
+    };
+    for (const SpicNode& v : nodes) {
         if (!upic_node(v.kind)) {
             continue;
         }
         if (const auto g = m_from_graft.find(v.row); g != m_from_graft.end()) {
             const PicturePart* src = g->second == 0 ? &m_graft->source->picture.parts.at(0)
                                                     : part_of(m_graft->source->picture, v.name);
+            if (g->second != 0) {
+                search(m_graft->source->picture, src);
+            }
             if (!src) {
                 throw emu::InputError(m_who + ": SUB-PICTURE " + v.name +
                                       " HAS NO ARRAY IN THE FRAME IT IS TAKEN FROM");
@@ -217,6 +257,7 @@ void FrameEdit::make_parts(const Built& base, Built& out) {
             out.picture.parts.push_back({v.row, v.name, m_copies.back().handle()});
         } else {
             const PicturePart* p = part_of(base.picture, v.name);
+            search(base.picture, p);
             out.picture.parts.push_back({v.row, v.name, p->handle});
         }
     }

@@ -165,9 +165,14 @@ TEST_F(ConvertTest, RQ4SssOfRunBecomesSpssWithTheSameFrames) {
     // the pack's I/O, and the most core it held at once.
     // (The index searches and the filing's ANIM.XREF work are charged: 5.4 ms of the computing,
     // 22.2 ms in all, overlapped with the pack's I/O.)
-    EXPECT_EQ(c.compute_cpu_ns, 2'225'236'710);
-    EXPECT_EQ(c.cpu_ns, 2'275'659'960);
-    EXPECT_EQ(c.elapsed_ns, 10'138'691'790);
+    // (And the rest of the conversion's own work, docs/cost-model.md "The rest of the animation
+    // system's work": 46.6 ms more, the 19 frames' tree images of 16 nodes at 41,250 ns a node,
+    // 12.5 ms; 18 of them compared word by word with the tree kept, 10.0 ms; the assembly's scan
+    // of each tree and search of each frame's parts, most of the rest; and the entries decoded
+    // and encoded. The pack's I/O then starts at other angles: 73.3 ms more in all.)
+    EXPECT_EQ(c.compute_cpu_ns, 2'271'856'210);
+    EXPECT_EQ(c.cpu_ns, 2'322'349'710);
+    EXPECT_EQ(c.elapsed_ns, 10'211'988'040);
     EXPECT_EQ(c.core_peak, 35'576U);
     EXPECT_NE(c.text().find("19 FRAMES, 0 WITH A TREE OF THEIR OWN"), std::string::npos)
         << c.text();
