@@ -244,11 +244,18 @@ std::optional<int> integer_field(const Card& card, int from, int to, std::string
     return std::stoi(text);
 }
 
+constexpr std::array<std::string_view, keyword_count> keywords{
+    "UPIC", "SPIC", "ANGT", "SEQ",   "ACT",  "CAMERA", "TCC",
+    "ACC",  "RCC",  "SCC",  "SCENE", "FILM", "END"};
+
 bool is_keyword(std::string_view word) {
-    static constexpr std::array<std::string_view, 13> keywords{
-        "UPIC", "SPIC", "ANGT", "SEQ",   "ACT",  "CAMERA", "TCC",
-        "ACC",  "RCC",  "SCC",  "SCENE", "FILM", "END"};
     return std::find(keywords.begin(), keywords.end(), word) != keywords.end();
+}
+
+std::size_t keywords_compared(std::string_view word) {
+    const auto at = std::find(keywords.begin(), keywords.end(), word);
+    return at == keywords.end() ? keyword_count
+                                : static_cast<std::size_t>(at - keywords.begin()) + 1;
 }
 
 std::string statement_word(const Card& card) {

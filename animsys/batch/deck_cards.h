@@ -57,6 +57,11 @@ bool parse_decimal(std::string_view text, Decimal& out);
 
 // The control statement keywords, columns 1-8 (docs/batch-input.md "Control statements").
 bool is_keyword(std::string_view word);
+// The keywords of a deck in the order the scan compares them.
+inline constexpr std::size_t keyword_count = 13;
+// The number of keywords a search of that table compares before it finds `word` (all of them
+// when it is none).
+std::size_t keywords_compared(std::string_view word);
 // The word in columns 1-8 when the card has the shape of a control statement (a word of letters
 // left-justified in columns 1-8, column 9 blank); empty otherwise. The word may be unknown.
 std::string statement_word(const Card& card);

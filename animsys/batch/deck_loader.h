@@ -102,6 +102,13 @@ LoadReport load_deck(emu::SystemServices& installation, ArrayArea& area, Librari
 std::vector<Card> read_cards(emu::SystemServices& installation, std::uint32_t buffer,
                              std::uint32_t ccw);
 
+// What the FORTRAN scan of the deck executes (docs/cost-model.md, "The rest of the animation
+// system's work"): the card read with an A1 FORMAT into 80 words, columns 1-72 examined (L, C,
+// BC not taken, BXLE each); each number converted by the library's loop (per field LA, LA, SR,
+// ST and 2 BC not taken; per digit L, S, MH, AR, BXLE); a statement's word searched for in the
+// keyword table (per keyword compared C, C, BC not taken, BXLE).
+std::array<emu::OpCount, 10> deck_scan_profile(std::span<const Card> cards);
+
 struct LoadJobReport {
     std::uint64_t cards = 0;
     std::uint64_t lines = 0; // printed on the 1403

@@ -3,6 +3,7 @@
 // with the LOAD overlay segment holding the buffers and CCWs, as emulator/jobs/list_job.cpp
 // does it (IBM 2540 and 1403 component descriptions: docs/devices-unit-record.md). The
 // listing's lines (StoredItem, LoadReport) are made here too.
+#include "animsys/batch/deck_cards.h"
 #include "animsys/batch/deck_loader.h"
 #include "animsys/core/routines.h"
 #include "animsys/jobs/printer_listing.h"
@@ -86,6 +87,17 @@ constexpr std::uint32_t ccw_area = 216;
 constexpr std::array<emu::OpCount, 4> per_card_profile{
     {{emu::Op::L, 22}, {emu::Op::ST, 20}, {emu::Op::LA, 3}, {emu::Op::BC_taken, 2}}};
 
+// The columns the scan examines: the statement field; 73-80 are the deck's sequence numbers.
+constexpr int scanned_columns = 72;
+
+bool letter_or_digit(char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+}
+
+bool number_character(char c) {
+    return (c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.';
+}
+
 void check_io(const emu::IoResult& result, const char* what) {
     if (!result.ok() && !result.unit_exception()) {
         throw std::runtime_error(std::string("load job: ") + what + ": " + result.describe());
@@ -112,6 +124,47 @@ std::vector<Card> read_cards(emu::SystemServices& m, std::uint32_t buffer, std::
         core.load_bytes(buffer, image);
         cards.push_back(card_from_image(static_cast<int>(cards.size()) + 1, image));
     }
+}
+
+std::array<emu::OpCount, 10> deck_scan_profile(std::span<const Card> cards) {
+    std::uint64_t fields = 0;
+    std::uint64_t digits = 0;
+    std::uint64_t keywords = 0;
+    for (const Card& card : cards) {
+        const std::string& t = card.text;
+        const int end = std::min<int>(scanned_columns, static_cast<int>(t.size()));
+        // A number is a run of digits, signs and points that does not go on a name (ZQ1 is a
+        // name, not a number after ZQ); it is converted when it holds a digit.
+        for (int c = 0; c < end;) {
+            if (!number_character(t[c]) || (c > 0 && letter_or_digit(t[c - 1]))) {
+                ++c;
+                continue;
+            }
+            std::uint64_t run_digits = 0;
+            for (; c < end && number_character(t[c]); ++c) {
+                run_digits += t[c] >= '0' && t[c] <= '9' ? 1 : 0;
+            }
+            if (run_digits > 0 && !(c < end && letter_or_digit(t[c]))) {
+                ++fields;
+                digits += run_digits;
+            }
+        }
+        const std::string word = detail::statement_word(card);
+        if (!word.empty()) {
+            keywords += detail::keywords_compared(word);
+        }
+    }
+    const std::uint64_t columns = std::uint64_t{scanned_columns} * cards.size();
+    return {{{emu::Op::L, columns + digits},
+             {emu::Op::C, columns + 2 * keywords},
+             {emu::Op::BC_not_taken, columns + 2 * fields + keywords},
+             {emu::Op::BXLE, columns + digits + keywords},
+             {emu::Op::LA, 2 * fields},
+             {emu::Op::SR, fields},
+             {emu::Op::ST, fields},
+             {emu::Op::S, digits},
+             {emu::Op::MH, digits},
+             {emu::Op::AR, digits}}};
 }
 
 std::string LoadJobReport::text() const {
@@ -162,6 +215,7 @@ LoadJobReport run_load_job(emu::SystemServices& m, ArrayArea& area, Libraries& l
 
     std::vector<std::string> lines{"M44 LOAD JOB   DECK " + deck_name};
     try {
+        s.charge(deck_scan_profile(cards));
         report.load = load_deck(m, area, libraries, parse_deck(cards), options);
         std::string text = report.load->listing();
         for (const std::string& note : report.load->notes) {

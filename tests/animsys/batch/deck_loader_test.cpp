@@ -402,10 +402,21 @@ TEST_F(DeckLoaderTest, RI6_TheJobReadsTheReaderAndPrintsTheListing) {
     ASSERT_TRUE(job.load.has_value()) << job.error;
     EXPECT_EQ(job.load->items.size(), 36U);
     EXPECT_EQ(job.reading_ns, 21'004'306'500); // 349 cards at the 2540's 60 ms and a little
-    EXPECT_EQ(job.load->filing_ns, 35'599'992'000);
+    // The filing starts later by the scan's CPU below, so the 2314 is at another angle.
+    EXPECT_EQ(job.load->filing_ns, 35'599'958'000);
     // With the index searches, row decoding and ANIM.XREF scans charged (docs/cost-model.md,
     // "Charged core access"): 64.1 ms more CPU, most of it overlapped with the 2314's rotation.
-    EXPECT_EQ(job.cpu_ns, 260'836'500);
+    // Then the deck's scan (docs/cost-model.md, "The rest of the animation system's work"):
+    // 349 cards of 72 columns (163.3 ms), their numbers and keywords; and the deck's one
+    // sequence, RUN, an SPST of one row, encoded into the in-core table: 2 STC, IC, 3 L, LTR,
+    // CH, 5 BC not taken, 2 LH, 2 ST, 2 STH, 2 CLI, 34,000 ns.
+    std::vector<Card> cards;
+    for (const dev::CardImage& image : test::shipped_deck_images()) {
+        cards.push_back(card_from_image(static_cast<int>(cards.size()) + 1, image));
+    }
+    const emu::Ticks scan = t.machine->cost_model().cost_of(deck_scan_profile(cards));
+    EXPECT_EQ(scan, 193'039'500);
+    EXPECT_EQ(job.cpu_ns, 260'836'500 + scan + 34'000);
     EXPECT_EQ(job.load->library_blocks_written, 36U); // a block for each item
     const std::string paper = t.paper.str();
     EXPECT_NE(paper.find("M44 LOAD JOB   DECK MANWOMAN"), std::string::npos);
@@ -419,6 +430,25 @@ TEST_F(DeckLoaderTest, RI6_TheJobReadsTheReaderAndPrintsTheListing) {
     EXPECT_FALSE(again.load.has_value());
     EXPECT_NE(t.paper.str().find("DECK REFUSED, NOTHING STORED: card 18 (UPIC MAN.TRUNK, NAME)"),
               std::string::npos);
+}
+
+// R-I6: the scan of a deck as the FORTRAN program reads it, card by card with an A1 FORMAT.
+// A statement (SEQ, the fourth keyword compared) whose one number is 15 (RUN2 is a name), and
+// a data card with the numbers 12.5 and -3: 144 columns, 3 fields of 6 digits, 4 keywords.
+TEST_F(DeckLoaderTest, RI6_TheDeckScanChargesColumnsNumbersAndKeywords) {
+    const std::vector<Card> cards = cards_from_text("SEQ      NAME=RUN2,P=15\n    12.5   -3\n");
+    const emu::Model44CostModel& model = t.machine->cost_model();
+    const auto ns = [&](emu::Op op) { return model.time_of(op); };
+    const emu::Ticks columns =
+        144 * (ns(emu::Op::L) + ns(emu::Op::C) + ns(emu::Op::BC_not_taken) + ns(emu::Op::BXLE));
+    const emu::Ticks fields = 3 * (2 * ns(emu::Op::LA) + ns(emu::Op::SR) + ns(emu::Op::ST) +
+                                   2 * ns(emu::Op::BC_not_taken));
+    const emu::Ticks digits = 6 * (ns(emu::Op::L) + ns(emu::Op::S) + ns(emu::Op::MH) +
+                                   ns(emu::Op::AR) + ns(emu::Op::BXLE));
+    const emu::Ticks keywords =
+        4 * (2 * ns(emu::Op::C) + ns(emu::Op::BC_not_taken) + ns(emu::Op::BXLE));
+    EXPECT_EQ(model.cost_of(deck_scan_profile(cards)), columns + fields + digits + keywords);
+    EXPECT_EQ(columns + fields + digits + keywords, 1'048'250);
 }
 
 // R-Q6: "create a WOMAN and then by a simple mapping command create a new sequence WOMANRUN"
