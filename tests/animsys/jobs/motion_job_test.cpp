@@ -54,6 +54,8 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
     EXPECT_EQ(r.mapping->matched.size(), 10U);
     // Each frame's emulated figures. The buffer loads take a microsecond a byte (the 2250
     // buffer's pace) plus the 64.5 us every load takes; WOMAN's frames are a few vectors longer.
+    // Each frame's generation includes its sequence's one-row entry decoded from the in-core
+    // table, 36,250 ns (docs/cost-model.md, "The rest of the animation system's work").
     struct Shown {
         std::string sequence;
         int frame;
@@ -63,12 +65,12 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
         emu::Ticks regeneration_ns;
     };
     const std::vector<Shown> shown{
-        {"RUN", 1, 39'774'610, 350, 414'500, 1'077'246},
-        {"RUN", 8, 100'430'290, 350, 414'500, 1'106'565},
-        {"RUN", 15, 107'910'280, 350, 414'500, 1'086'933},
-        {"WOMRUN", 1, 40'659'880, 380, 444'500, 1'191'801},
-        {"WOMRUN", 8, 102'331'760, 380, 444'500, 1'222'034},
-        {"WOMRUN", 15, 109'811'750, 382, 446'500, 1'202'401},
+        {"RUN", 1, 39'810'860, 350, 414'500, 1'077'246},
+        {"RUN", 8, 100'466'540, 350, 414'500, 1'106'565},
+        {"RUN", 15, 107'946'530, 350, 414'500, 1'086'933},
+        {"WOMRUN", 1, 40'696'130, 380, 444'500, 1'191'801},
+        {"WOMRUN", 8, 102'368'010, 380, 444'500, 1'222'034},
+        {"WOMRUN", 15, 109'848'000, 382, 446'500, 1'202'401},
     };
     ASSERT_EQ(r.frames.size(), shown.size());
     for (std::size_t i = 0; i < shown.size(); ++i) {
@@ -116,6 +118,8 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
     ASSERT_EQ(r.segments.size(), 8U);
     // Each segment once: the job's phases run in order (LOAD, MAP, then SEQ with PLAY, then
     // FILM over PLAY, then REPORT over LOAD and SEQ) and none comes back to a segment it left.
+    // (FILM's and REPORT's times moved when the deck scan and the decodes were charged: their
+    // reads begin at other angles of the pack.)
     // The root was read from the 2540's binary deck (270 cards, a card cycle each) when the
     // libraries were formatted, before the system pack held it; the others from the pack.
     // MEASURE is not called by this job.
@@ -125,9 +129,9 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
         "MAP      -        X'0D658'   4240 BYTES       1 ENTRIES   1 LOADS     51.314 MS",
         "SEQ      -        X'0A000'  16080 BYTES    1501 ENTRIES   1 LOADS     99.939 MS",
         "PLAY     SEQ      X'0DED0'   6960 BYTES      19 ENTRIES   1 LOADS     25.000 MS",
-        "FILM     SEQ      X'0DED0'   5040 BYTES       8 ENTRIES   1 LOADS     86.969 MS",
+        "FILM     SEQ      X'0DED0'   5040 BYTES       8 ENTRIES   1 LOADS     86.389 MS",
         "MEASURE  SEQ      X'0DED0'   4480 BYTES       0 ENTRIES   0 LOADS      0.000 MS",
-        "REPORT   -        X'0A000'   2600 BYTES       1 ENTRIES   1 LOADS     53.704 MS"};
+        "REPORT   -        X'0A000'   2600 BYTES       1 ENTRIES   1 LOADS     53.595 MS"};
     EXPECT_EQ(r.segments, segments);
     // The report on the 1403: the frame table and the core map.
     const std::string paper = job.t.paper.str();
