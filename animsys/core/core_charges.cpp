@@ -117,4 +117,23 @@ void rows_listed(emu::Supervisor& supervisor, std::uint64_t rows, std::uint64_t 
     supervisor.charge(mix);
 }
 
+void item_check(emu::Supervisor& supervisor, const ItemExamined& e) {
+    const std::uint64_t directory = e.frames == 0 ? 0 : 1;
+    const std::array<OpCount, 12> mix{
+        {{Op::LH, 2 * directory + 2 * e.headers + 2 * e.trees + 5 * e.arrays + e.upic_rows},
+         {Op::L, directory + e.frames + e.trees + 2 * e.upic_rows},
+         {Op::CH, 3 * directory + 2 * e.headers + 7 * e.arrays + e.upic_rows},
+         {Op::CR, 2 * directory + e.frames + 2 * e.trees},
+         {Op::CLR, 2 * e.frames},
+         {Op::LR, e.frames},
+         {Op::LTR, e.trees + e.arrays},
+         {Op::IC, e.tree_rows},
+         {Op::CLI, e.tree_rows},
+         {Op::N, 4 * e.upic_rows},
+         {Op::BC_not_taken, 5 * directory + 3 * e.frames + 2 * e.headers + 4 * e.trees +
+                                e.tree_rows + 8 * e.arrays + 6 * e.upic_rows},
+         {Op::BXLE, e.frames + e.tree_rows + e.upic_rows}}};
+    supervisor.charge(mix);
+}
+
 } // namespace anim::charges

@@ -45,5 +45,22 @@ void names_compared(emu::Supervisor& supervisor, std::uint64_t names);
 // per row IC, CLI, BC not taken, BXLE; per name kept L, LH, ST, STH.
 void rows_listed(emu::Supervisor& supervisor, std::uint64_t rows, std::uint64_t kept);
 
+// What a check of an item read from a library examined (FrameSetDirectory::check_item, a UPIC
+// array's UpicArray::check_item).
+struct ItemExamined {
+    std::uint64_t frames = 0;    // directory entries (OFF(k)) and frames' lengths checked
+    std::uint64_t headers = 0;   // structured frames' headers (TREE, NUP)
+    std::uint64_t trees = 0;     // SPIC arrays (NA, NU, CP)
+    std::uint64_t tree_rows = 0; // their rows' KIND tested
+    std::uint64_t arrays = 0;    // UPIC arrays' headers (NA, NU, HA, HU, halfword 5)
+    std::uint64_t upic_rows = 0; // their rows (X and Y normalised, I)
+};
+// The check's mix: a directory header (when there are frames) 2 LH, L, 3 CH, 2 CR, 5 BC not
+// taken; a frame L, 2 CLR, 3 BC not taken, LR, CR, BXLE; a frame header 2 LH, 2 CH, 2 BC not
+// taken; a tree 2 LH, L, 2 CR, LTR, 4 BC not taken; a tree row IC, CLI, BC not taken, BXLE; a
+// UPIC header 5 LH, 7 CH, LTR, 8 BC not taken; a UPIC row 2 L, 4 N, LH, CH, 6 BC not taken,
+// BXLE.
+void item_check(emu::Supervisor& supervisor, const ItemExamined& examined);
+
 } // namespace charges
 } // namespace anim

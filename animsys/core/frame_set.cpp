@@ -5,6 +5,7 @@
 // a whole item can be checked before any of it is used.
 #include "animsys/core/frame_set.h"
 
+#include "animsys/core/core_charges.h"
 #include "animsys/core/routines.h"
 #include "animsys/core/upic_array.h"
 #include "emulator/core/error.h"
@@ -80,7 +81,9 @@ void check_directory(std::span<const std::uint8_t> bytes, const std::string& wha
 // A SPIC array in library form at the start of `bytes` (layouts.md section 3); returns its
 // length and counts its X'03' nodes.
 std::uint32_t check_tree(std::span<const std::uint8_t> bytes, const std::string& what,
-                         const std::string& where, int& upic_nodes) {
+                         const std::string& where, int& upic_nodes,
+                         charges::ItemExamined& examined) {
+    ++examined.trees;
     if (bytes.size() < spic_row) {
         bad(what, where, "no room for a SPIC header row");
     }
@@ -97,6 +100,7 @@ std::uint32_t check_tree(std::span<const std::uint8_t> bytes, const std::string&
     }
     upic_nodes = 0;
     for (std::uint32_t r = 2; r <= nu; ++r) {
+        ++examined.tree_rows;
         const std::uint8_t kind = bytes[(r - 1) * spic_row + 14];
         if (kind == spic_upic_in_item) {
             ++upic_nodes;
@@ -111,7 +115,7 @@ std::uint32_t check_tree(std::span<const std::uint8_t> bytes, const std::string&
 
 // One UPIC array in library form at the start of `bytes`; returns its length.
 std::uint32_t check_upic(std::span<const std::uint8_t> bytes, const std::string& what,
-                         const std::string& where) {
+                         const std::string& where, charges::ItemExamined& examined) {
     if (bytes.size() < 20) {
         bad(what, where, "no room for a UPIC array");
     }
@@ -120,6 +124,8 @@ std::uint32_t check_upic(std::span<const std::uint8_t> bytes, const std::string&
         bad(what, where + ", NU", std::to_string(get_u16(bytes, 2)) + " rows run past the frame");
     }
     UpicArray::check_item(bytes.first(length), ArrayKind::upic, what + ": " + where);
+    ++examined.arrays;
+    examined.upic_rows += length / upic_row_bytes - 1;
     return length;
 }
 
@@ -187,8 +193,10 @@ FrameSetDirectory FrameSetDirectory::load(ArrayArea& area, std::string_view name
     return {area, handle};
 }
 
-void FrameSetDirectory::check_item(std::string_view name, std::span<const std::uint8_t> item) {
+charges::ItemExamined FrameSetDirectory::check_item(std::string_view name,
+                                                    std::span<const std::uint8_t> item) {
     const std::string what = "frame set " + std::string(name);
+    charges::ItemExamined examined;
     check_directory(item, what, true);
     const std::uint32_t nf = get_u16(item, 0);
     const auto kind = static_cast<FrameSetKind>(get_u16(item, 2));
@@ -197,7 +205,7 @@ void FrameSetDirectory::check_item(std::string_view name, std::span<const std::u
     if (kind == FrameSetKind::structured) {
         const std::uint32_t tree_end = get_u32(item, 8);
         const std::uint32_t tree = check_tree(item.subspan(directory, tree_end - directory), what,
-                                              "shared tree", shared_nodes);
+                                              "shared tree", shared_nodes, examined);
         if (directory + tree != tree_end) {
             bad(what, "shared tree",
                 "the SPIC array's " + std::to_string(tree) + " bytes do not fill the " +
@@ -209,9 +217,10 @@ void FrameSetDirectory::check_item(std::string_view name, std::span<const std::u
         const std::uint32_t end = k < nf ? get_u32(item, 8 + 4 * k) : get_u32(item, 4);
         const auto frame = item.subspan(off, end - off);
         const std::string where = "frame " + std::to_string(k);
+        ++examined.frames;
         std::uint32_t used = 0;
         if (kind == FrameSetKind::unstructured) {
-            used = check_upic(frame, what, where);
+            used = check_upic(frame, what, where, examined);
         } else {
             if (frame.size() < 4) {
                 bad(what, where, "no room for the frame header");
@@ -221,9 +230,10 @@ void FrameSetDirectory::check_item(std::string_view name, std::span<const std::u
                 bad(what, where + ", TREE", std::to_string(header.tree) + " is neither 0 nor 1");
             }
             used = 4;
+            ++examined.headers;
             int nodes = shared_nodes;
             if (header.tree == 1) {
-                used += check_tree(frame.subspan(used), what, where + " tree", nodes);
+                used += check_tree(frame.subspan(used), what, where + " tree", nodes, examined);
             }
             if (header.nup != nodes) {
                 bad(what, where + ", NUP",
@@ -231,7 +241,8 @@ void FrameSetDirectory::check_item(std::string_view name, std::span<const std::u
                         " UPIC nodes");
             }
             for (int u = 1; u <= header.nup; ++u) {
-                used += check_upic(frame.subspan(used), what, where + " UPIC " + std::to_string(u));
+                used += check_upic(frame.subspan(used), what, where + " UPIC " + std::to_string(u),
+                                   examined);
             }
         }
         if (used != frame.size()) {
@@ -240,6 +251,7 @@ void FrameSetDirectory::check_item(std::string_view name, std::span<const std::u
                     std::to_string(frame.size()) + " bytes");
         }
     }
+    return examined;
 }
 
 std::uint32_t FrameSetDirectory::word(std::uint32_t offset) const {

@@ -7,6 +7,7 @@
 // own.
 #pragma once
 
+#include "animsys/core/core_charges.h"
 #include "animsys/core/row_table.h"
 
 #include <cstdint>
@@ -45,7 +46,10 @@ public:
     // KIND X'03', CP 0), and every frame (kind 1: one UPIC array; kind 2: the frame header, its
     // own tree when TREE = 1, and NUP UPIC arrays, NUP the tree's X'03' nodes), each array
     // exactly filling its place. emu::InputError naming the set, the frame and the field.
-    static void check_item(std::string_view name, std::span<const std::uint8_t> item);
+    // Returns what was examined, for the caller running as the animation system to charge
+    // (charges::item_check).
+    static charges::ItemExamined check_item(std::string_view name,
+                                            std::span<const std::uint8_t> item);
 
     ArrayHandle handle() const { return m_handle; }
     std::uint16_t frame_count() const; // NF

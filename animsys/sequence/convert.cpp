@@ -420,7 +420,7 @@ Bytes frames_item(seq::State& state, Conversion& c, Kept& kept, const std::strin
         c.structured = kept.tree_of.front() >= 0;
         c.frames = static_cast<int>(kept.frames.size());
         Bytes item = assemble(kept, c.structured, c.own_trees);
-        FrameSetDirectory::check_item(name, item);
+        charges::item_check(area.supervisor(), FrameSetDirectory::check_item(name, item));
         return item;
     } catch (const CoreFullError& e) {
         refuse(who, where, std::string("CORE FULL (") + e.what() + ")");

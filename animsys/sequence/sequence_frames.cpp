@@ -112,6 +112,8 @@ UpicArray upic_from_bytes(ArrayArea& area, const ArrayName& name,
                           std::span<const std::uint8_t> bytes, const std::string& what) {
     try {
         UpicArray::check_item(bytes, ArrayKind::upic, what);
+        charges::item_check(area.supervisor(),
+                            {.arrays = 1, .upic_rows = bytes.size() / upic_row_bytes - 1});
     } catch (const ArrayError& e) {
         throw emu::InputError(e.what());
     }
@@ -216,7 +218,7 @@ std::size_t State::frame_set(const std::string& name, const std::string& who) {
                     .tree = {},
                     .frames = 0};
     const Bytes item = libraries.fetch(fs.structured ? IndexId::spic : IndexId::upic, name);
-    FrameSetDirectory::check_item(name, item);
+    charges::item_check(area.supervisor(), FrameSetDirectory::check_item(name, item));
     if (const auto d = in_core(area, ArrayKind::frame_set_directory, name)) {
         fs.directory = *d;
     } else {

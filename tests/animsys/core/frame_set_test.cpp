@@ -70,6 +70,19 @@ TEST(FrameSet, RQ3UnstructuredDirectoryIsByteExact) {
     append(item, f1);
     append(item, f2);
     EXPECT_NO_THROW(FrameSetDirectory::check_item("FLAMES", item));
+    // What the check examined, and what the animation system charges for it (docs/cost-model.md,
+    // "The rest of the animation system's work"): the directory 18,000 ns; 2 frames at 11,500;
+    // 2 UPIC headers at 30,250; their 2 + 3 rows after the headers at 22,000.
+    const charges::ItemExamined examined = FrameSetDirectory::check_item("FLAMES", item);
+    EXPECT_EQ(examined.frames, 2U);
+    EXPECT_EQ(examined.headers, 0U);
+    EXPECT_EQ(examined.trees, 0U);
+    EXPECT_EQ(examined.arrays, 2U);
+    EXPECT_EQ(examined.upic_rows, 5U);
+    emu::Supervisor& sup = t.area.supervisor();
+    const emu::Ticks before = sup.cpu().total_ns();
+    charges::item_check(sup, examined);
+    EXPECT_EQ(sup.cpu().total_ns() - before, 18'000 + 2 * 11'500 + 2 * 30'250 + 5 * 22'000);
     FrameSetDirectory again =
         FrameSetDirectory::load(t.area, "FLAME2", Bytes(item.begin(), item.begin() + 16));
     EXPECT_EQ(again.item_bytes(), dir.item_bytes());
