@@ -154,6 +154,7 @@ AngleTable AngleTable::load(ArrayArea& area, std::string_view name,
         ArrayKind::angle_table, {.a = std::string(name), .b = "", .frame = 0},
         8U + static_cast<std::uint32_t>(na) * width, static_cast<std::uint16_t>(width));
     area.storage().store_bytes(area.address(handle), bytes);
+    charges::copy_in(area, static_cast<std::uint32_t>(bytes.size()));
     area.set_flags(handle, flag_library_copy);
     return {area, handle};
 }

@@ -33,6 +33,10 @@ void copy_out(const ArrayArea& area, std::uint32_t bytes) {
     emu::ChargedCore(area.supervisor()).charge_move(bytes, true);
 }
 
+void copy_in(const ArrayArea& area, std::uint32_t bytes) {
+    copy_out(area, bytes);
+}
+
 void name_search(const ArrayArea& area, std::uint64_t rows) {
     if (rows == 0) {
         return;

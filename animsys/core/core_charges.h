@@ -21,6 +21,8 @@ void header(const ArrayArea& area);
 void row_store(const ArrayArea& area, std::uint32_t bytes);
 // An array of `bytes` copied out of core into a buffer (the move, as the Model 44 has no MVC).
 void copy_out(const ArrayArea& area, std::uint32_t bytes);
+// An item of `bytes` moved from the library's I/O buffer into its array (the same move).
+void copy_in(const ArrayArea& area, std::uint32_t bytes);
 // `rows` rows compared by their six-character name: per row C, CH, two BC not taken and BXLE.
 void name_search(const ArrayArea& area, std::uint64_t rows);
 // `rows` rows each checked for one halfword field: per row LH, CH, BC not taken, BXLE.

@@ -81,6 +81,7 @@ UpicArray UpicArray::load(ArrayArea& area, std::string_view a, std::string_view 
         area.allocate(kind, {.a = std::string(a), .b = std::string(b), .frame = 0},
                       static_cast<std::uint32_t>(na) * upic_row_bytes, upic_row_bytes);
     area.storage().store_bytes(area.address(handle), bytes);
+    charges::copy_in(area, static_cast<std::uint32_t>(bytes.size()));
     area.set_flags(handle, flag_library_copy);
     return {area, handle};
 }

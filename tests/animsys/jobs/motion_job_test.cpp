@@ -129,9 +129,9 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
         "MAP      -        X'0D658'   4240 BYTES       1 ENTRIES   1 LOADS     51.314 MS",
         "SEQ      -        X'0A000'  16080 BYTES    1501 ENTRIES   1 LOADS     99.939 MS",
         "PLAY     SEQ      X'0DED0'   6960 BYTES      19 ENTRIES   1 LOADS     25.000 MS",
-        "FILM     SEQ      X'0DED0'   5040 BYTES       8 ENTRIES   1 LOADS     86.389 MS",
+        "FILM     SEQ      X'0DED0'   5040 BYTES       8 ENTRIES   1 LOADS     85.866 MS",
         "MEASURE  SEQ      X'0DED0'   4480 BYTES       0 ENTRIES   0 LOADS      0.000 MS",
-        "REPORT   -        X'0A000'   2600 BYTES       1 ENTRIES   1 LOADS     53.595 MS"};
+        "REPORT   -        X'0A000'   2600 BYTES       1 ENTRIES   1 LOADS     53.073 MS"};
     EXPECT_EQ(r.segments, segments);
     // The report on the 1403: the frame table and the core map.
     const std::string paper = job.t.paper.str();

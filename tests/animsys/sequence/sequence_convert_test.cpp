@@ -172,12 +172,13 @@ TEST_F(ConvertTest, RQ4SssOfRunBecomesSpssWithTheSameFrames) {
     // and encoded. The pack's I/O then starts at other angles: 73.3 ms more in all.)
     // (And the check of the assembled item, charges::item_check: its directory, 19 frames and
     // their headers, the shared tree of 16 rows, 19 x 16 UPIC arrays of 2,109 rows after their
-    // headers; 50 ms more in all as the pack's I/O moves on again.)
+    // headers; 50 ms more in all as the pack's I/O moves on again.) (And each UPIC and angle
+    // table read from the libraries moved from the I/O buffer into its array: 2,488,250 ns.)
     const emu::Ticks check =
         18'000 + 19 * (11'500 + 9'000) + 13'000 + 16 * 6'500 + 19 * 16 * 30'250 + 2'109 * 22'000;
-    EXPECT_EQ(c.compute_cpu_ns, 2'271'856'210 + check);
-    EXPECT_EQ(c.cpu_ns, 2'322'349'710 + check);
-    EXPECT_EQ(c.elapsed_ns, 10'261'988'040);
+    EXPECT_EQ(c.compute_cpu_ns, 2'274'344'460 + check);
+    EXPECT_EQ(c.cpu_ns, 2'324'837'960 + check);
+    EXPECT_EQ(c.elapsed_ns, 10'261'465'540);
     EXPECT_EQ(c.core_peak, 35'576U);
     EXPECT_NE(c.text().find("19 FRAMES, 0 WITH A TREE OF THEIR OWN"), std::string::npos)
         << c.text();
