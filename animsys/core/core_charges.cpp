@@ -38,12 +38,7 @@ void copy_in(const ArrayArea& area, std::uint32_t bytes) {
 }
 
 void name_search(const ArrayArea& area, std::uint64_t rows) {
-    if (rows == 0) {
-        return;
-    }
-    const std::array<OpCount, 4> per_row{
-        {{Op::C, rows}, {Op::CH, rows}, {Op::BC_not_taken, 2 * rows}, {Op::BXLE, rows}}};
-    area.supervisor().charge(per_row);
+    names_compared(area.supervisor(), rows);
 }
 
 void field_check(const ArrayArea& area, std::uint64_t rows) {
