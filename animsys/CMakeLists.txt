@@ -16,6 +16,7 @@ m44_library(m44_animsys SOURCES
   core/control_curve.cpp
   core/film_table.cpp
   core/frame_set.cpp
+  picture/short_math.cpp
   picture/geometry_cost.cpp
   picture/upic_ops.cpp
   picture/spic_ops.cpp

@@ -332,6 +332,15 @@ double AngleTable::value(int row, int key) const {
     return emu::from_hfp_short(m_area->storage().load_u32(value_address(row, key)));
 }
 
+emu::Real4 AngleTable::value_e(int row, int key) const {
+    return emu::Real4::from_bits(m_area->storage().load_u32(value_address(row, key)));
+}
+
+void AngleTable::set_value_e(int row, int key, emu::Real4 value) {
+    m_area->storage().store_u32(value_address(row, key), value.to_bits());
+    mark_modified();
+}
+
 void AngleTable::set_value(int row, int key, double value) {
     const std::uint32_t address = value_address(row, key);
     const std::uint32_t bits =

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "animsys/core/row_table.h"
+#include "emulator/hfp/real4.h"
 
 #include <cstdint>
 #include <span>
@@ -57,7 +58,11 @@ public:
     void set_free_hinges(int row, bool free_hinges);
     // V(k), k = 1..NKU: stored rounded; read back exactly.
     double value(int row, int key) const;
+    // The same as the short image in core, for the REAL*4 arithmetic.
+    emu::Real4 value_e(int row, int key) const;
     void set_value(int row, int key, double value);
+    // A computed value (a measured angle, R-Q5) stored as the arithmetic left it.
+    void set_value_e(int row, int key, emu::Real4 value);
 
     std::uint32_t row_address(int row) const;
     // The library form: the header and rows 1..NU, packed.

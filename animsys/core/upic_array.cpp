@@ -254,6 +254,20 @@ UpicPoint UpicArray::point(int row) const {
                          static_cast<std::int16_t>(m_area->storage().load_u16(address + 8))};
 }
 
+UpicArray::PointE UpicArray::point_e(int row) const {
+    check_in_use(row);
+    const std::uint32_t address = row_address(row);
+    return {emu::Real4::from_bits(load_e(address)), emu::Real4::from_bits(load_e(address + 4))};
+}
+
+void UpicArray::set_point_e(int row, PointE point) {
+    check_in_use(row);
+    const std::uint32_t address = row_address(row);
+    store_e(address, point.x.to_bits());
+    store_e(address + 4, point.y.to_bits());
+    m_area->set_flags(m_handle, static_cast<std::uint8_t>(m_area->flags(m_handle) | flag_modified));
+}
+
 void UpicArray::write_row(int row, const UpicPoint& point, emu::HfpRounding rounding) {
     const bool hinge = row <= hinges_allowed() + 1;
     if (hinge ? (point.intensity != 0 && point.intensity != 1) : point.intensity < 0) {

@@ -8,6 +8,7 @@
 
 #include "animsys/core/array_area.h"
 #include "emulator/hfp/hfp.h"
+#include "emulator/hfp/real4.h"
 
 #include <cstdint>
 #include <span>
@@ -76,6 +77,15 @@ public:
     // A row in use (the pivot, a used hinge or a flesh row). Refused for the header, a free
     // hinge slot or a row past NU.
     UpicPoint point(int row) const;
+    // The same row's X and Y as the short images in core, for the REAL*4 arithmetic.
+    struct PointE {
+        emu::Real4 x;
+        emu::Real4 y;
+    };
+    PointE point_e(int row) const;
+    // Stores a computed X and Y (the results of the arithmetic, images as they are) into a
+    // row in use; its I is kept.
+    void set_point_e(int row, PointE point);
     // Moves a point or a hinge in place (R-U4, "move a point or a hinge"): the row is kept.
     void set_point(int row, const UpicPoint& point);
     // The same with the conversion named: a computed coordinate is truncated, as the 360's

@@ -38,31 +38,13 @@
 // R0,X+2; STH R0,T+2 (two LH and two STH), before the load or after the store. In the
 // interpolation an operand used twice (XA) is moved once.
 //
-// The SIN/COS call (one library routine, the short SIN and COS entries; reconstructed after the
-// shape of IBM's FORTRAN IV library, not its listing). The caller:
-//       LE    F0,DEG
-//       ME    F0,RADIAN        pi/180, a rounded constant
-//       STE   F0,ARG
-//       LA    R1,ARGLST
-//       L     R15,=V(SIN)
-//       BALR  R14,R15
-//       STE   F0,RESULT
-// The routine: STM R14,R12,12(R13); L R2,0(R1); LE F0,0(R2); LPER F2,F0; CE F2,LIMIT; BC (not
-// taken); ME F2,FOURPI (the octant scale); LER F4,F2; AU F4,UNNORM (the integer part,
-// unnormalised); STE F4,TEMP; L R3,TEMP; N R3,SEVEN; SER F2,F4 (the fraction); SLL R3,2; BC
-// to the octant's branch; then the polynomial in z = f*f by Horner's rule, LER F6,F2; MER F6,F6;
-// LE F0,C4; (MER F0,F6; AE F0,Ck) three times; MER F0,F2; LCER F0,F0 for the sign; LM
-// R14,R12,12(R13); MVI 12(R13),X'FF'; BCR 15,R14.
+// SIN and COS are the FORTRAN library's routines (emulator/hfp/fortran_library.h), run on the
+// emulated unit with their calling sequences; short_math.cpp gives the caller's statements.
 //
-// A node of the tree walk: LH FN, SN, BN and HFN; CLI KIND; two branches; the father's matrix
-// and offset loaded (LE 8), composed with the node's rotation (ME 8, AER 2, SER 2), the hinge
-// placed (AE 4, SE 2) and the six results stored (STE 6); BAL and BCR for the walk.
+// A node of the tree walk: LH FN, SN, BN and HFN; CLI KIND; two branches; BAL and BCR for the
+// walk. A frame's node also places its hinge and builds its matrix, executed on the unit
+// (pose.cpp gives the statements).
 #include "animsys/picture/geometry_cost.h"
-
-#include "emulator/hfp/hfp.h"
-
-#include <cmath>
-#include <numbers>
 
 namespace anim::geometry {
 
@@ -125,7 +107,34 @@ LoopBody body(PointLoop loop) {
     return {};
 }
 
+bool floating_point(Op op) {
+    switch (op) {
+    case Op::LE:
+    case Op::LER:
+    case Op::STE:
+    case Op::AE:
+    case Op::AER:
+    case Op::SE:
+    case Op::SER:
+    case Op::ME:
+    case Op::MER:
+        return true;
+    default:
+        return false;
+    }
+}
+
 } // namespace
+
+std::vector<emu::OpCount> point_fp_profile(PointLoop loop) {
+    std::vector<emu::OpCount> profile;
+    for (const emu::OpCount& c : body(loop).ops) {
+        if (floating_point(c.op)) {
+            add(profile, c.op, c.count);
+        }
+    }
+    return profile;
+}
 
 std::vector<emu::OpCount> point_loop_profile(PointLoop loop, std::uint64_t aligned_rows,
                                              std::uint64_t halfword_rows) {
@@ -137,7 +146,9 @@ std::vector<emu::OpCount> point_loop_profile(PointLoop loop, std::uint64_t align
     }
     add(profile, Op::LM, 1); // the loop's set-up: addresses and count
     for (const emu::OpCount& c : b.ops) {
-        add(profile, c.op, c.count * rows);
+        if (!floating_point(c.op)) {
+            add(profile, c.op, c.count * rows);
+        }
     }
     add(profile, Op::LH, 2 * b.e_accesses * halfword_rows);
     add(profile, Op::STH, 2 * b.e_accesses * halfword_rows);
@@ -157,9 +168,7 @@ std::vector<emu::OpCount> upic_loop_profile(PointLoop loop, int nu, int ha, int 
 }
 
 std::vector<emu::OpCount> node_profile() {
-    return {{Op::LH, 4}, {Op::CLI, 1}, {Op::BC_taken, 2}, {Op::LE, 8},
-            {Op::ME, 8}, {Op::AER, 2}, {Op::SER, 2},      {Op::AE, 4},
-            {Op::SE, 2}, {Op::STE, 6}, {Op::BAL, 1},      {Op::BCR_taken, 1}};
+    return {{Op::LH, 4}, {Op::CLI, 1}, {Op::BC_taken, 2}, {Op::BAL, 1}, {Op::BCR_taken, 1}};
 }
 
 std::vector<emu::OpCount> name_compare_profile(std::uint64_t compares) {
@@ -185,37 +194,11 @@ std::vector<emu::OpCount> lookup_profile(std::uint64_t blocks, std::uint64_t can
     return profile;
 }
 
-std::vector<emu::OpCount> sin_cos_call_profile() {
-    return {{Op::LE, 3},  {Op::ME, 2},           {Op::STE, 3},  {Op::LA, 1},
-            {Op::L, 3},   {Op::BALR, 1},         {Op::STM, 1},  {Op::LPER, 1},
-            {Op::CE, 1},  {Op::BC_not_taken, 1}, {Op::LER, 2},  {Op::AU, 1},
-            {Op::N, 1},   {Op::SER, 1},          {Op::SLL, 1},  {Op::BC_taken, 1},
-            {Op::MER, 5}, {Op::AE, 3},           {Op::LCER, 1}, {Op::LM, 1},
-            {Op::MVI, 1}, {Op::BCR_taken, 1}};
-}
-
 std::vector<emu::OpCount> column_sum_profile(std::uint64_t columns) {
     if (columns == 0) {
         return {};
     }
-    return {{Op::LE, 1}, {Op::AE, columns}, {Op::LA, columns}, {Op::BCT, columns}, {Op::STE, 1}};
-}
-
-double truncated_short(double value) {
-    return emu::from_hfp_short(emu::to_hfp_short(value, emu::HfpRounding::truncate).bits);
-}
-
-double rounded_short(double value) {
-    return emu::from_hfp_short(emu::to_hfp_short(value, emu::HfpRounding::round).bits);
-}
-
-SinCos fortran_sin_cos(emu::Supervisor& supervisor, double degrees) {
-    const std::vector<emu::OpCount> call = sin_cos_call_profile();
-    supervisor.charge(call); // SIN
-    supervisor.charge(call); // COS
-    const double radian = rounded_short(std::numbers::pi / 180.0);
-    const double argument = truncated_short(truncated_short(degrees) * radian);
-    return {.sin = truncated_short(std::sin(argument)), .cos = truncated_short(std::cos(argument))};
+    return {{Op::LA, columns}, {Op::BCT, columns}};
 }
 
 } // namespace anim::geometry

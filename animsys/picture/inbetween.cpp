@@ -8,10 +8,10 @@
 #include "animsys/core/routines.h"
 #include "animsys/core/upic_array.h"
 #include "animsys/picture/geometry_cost.h"
+#include "animsys/picture/short_math.h"
 #include "animsys/picture/spic_ops.h"
 #include "animsys/picture/upic_ops.h"
 
-#include <cmath>
 #include <string>
 
 namespace anim {
@@ -54,15 +54,29 @@ void check_count(int n, std::uint16_t first_frame, const char* what) {
 
 } // namespace
 
-double inbetween_fraction(int i, int n) {
-    return geometry::truncated_short(static_cast<double>(i) / (n + 1));
+emu::Real4 inbetween_fraction(emu::Supervisor& supervisor, int i, int n) {
+    geometry::ShortMath math(supervisor);
+    emu::Fpu& fpu = math.fpu();
+    // L R2,I ; FLOAT ; L R2,N ; LA R2,1(R2) ; FLOAT ; DER F0,F2 ; STE F0,T
+    const emu::Real4 fi = fpu.float_of(i);
+    supervisor.charge(emu::Op::LA);
+    const emu::Real4 fn = fpu.float_of(n + 1);
+    return fpu.store(fpu.divide(fi, fn));
 }
 
 InbetweenPicture inbetween_at(ArrayArea& area, const CompletedPicture& from,
-                              const CompletedPicture& to, double t, std::string_view name,
+                              const CompletedPicture& to, emu::Real4 t, std::string_view name,
                               std::uint16_t frame) {
     const Entry called(area, Group::inbetween);
     emu::Supervisor& sup = area.supervisor();
+    geometry::ShortMath math(sup);
+    emu::Fpu& fpu = math.fpu();
+    using emu::Operand;
+    // LE F0,XB ; SE F0,XA ; ME F0,T ; AE F0,XA ; STE F0,XA (geometry_cost.cpp), for X and Y.
+    const auto lerp = [&](emu::Real4 pa, emu::Real4 pb) {
+        const emu::Real4 d = fpu.subtract(fpu.load(pb), pa, Operand::storage);
+        return fpu.store(fpu.add(fpu.multiply(d, t, Operand::storage), pa, Operand::storage));
+    };
     InbetweenPicture made{.picture = {.name = std::string(name), .frame = frame, .parts = {}}};
     try {
         for (std::size_t k = 0; k < from.parts.size(); ++k) {
@@ -75,13 +89,9 @@ InbetweenPicture inbetween_at(ArrayArea& area, const CompletedPicture& from,
                                                    out.rows_used(), out.hinges_allowed(),
                                                    out.hinges_used()));
             for (const int r : upic_ops::rows_in_use(out)) {
-                const UpicPoint pa = a.point(r);
-                const UpicPoint pb = b.point(r);
-                out.set_point(r,
-                              {.x = pa.x + t * (pb.x - pa.x),
-                               .y = pa.y + t * (pb.y - pa.y),
-                               .intensity = pa.intensity},
-                              emu::HfpRounding::truncate);
+                const UpicArray::PointE pa = a.point_e(r);
+                const UpicArray::PointE pb = b.point_e(r);
+                out.set_point_e(r, {lerp(pa.x, pb.x), lerp(pa.y, pb.y)});
                 ++made.points;
             }
         }
@@ -114,8 +124,9 @@ std::vector<CompletedPicture> inbetween_points(ArrayArea& area, const CompletedP
     std::vector<CompletedPicture> pictures;
     try {
         for (int i = 1; i <= n; ++i) {
-            InbetweenPicture made = inbetween_at(area, from, to, inbetween_fraction(i, n), name,
-                                                 static_cast<std::uint16_t>(first_frame + i - 1));
+            InbetweenPicture made =
+                inbetween_at(area, from, to, inbetween_fraction(area.supervisor(), i, n), name,
+                             static_cast<std::uint16_t>(first_frame + i - 1));
             made.picture.name = c6_text(c6_name(name));
             pictures.push_back(std::move(made.picture));
         }
@@ -144,9 +155,10 @@ std::vector<CompletedPicture> inbetween_angles(ArrayArea& area, const SpicArray&
     std::vector<CompletedPicture> pictures;
     try {
         for (int i = 1; i <= n; ++i) {
-            const double t = inbetween_fraction(i, n);
+            const emu::Real4 t = inbetween_fraction(area.supervisor(), i, n);
             const auto frame = static_cast<std::uint16_t>(first_frame + i - 1);
-            pictures.push_back(compute_pose(area, spic, table, interpolate(a, b, t), name, frame,
+            pictures.push_back(compute_pose(area, spic, table,
+                                            interpolate(area.supervisor(), a, b, t), name, frame,
                                             "columns " + std::to_string(key_from) + "-" +
                                                 std::to_string(key_to) + " at " +
                                                 std::to_string(i) + "/" + std::to_string(n + 1))
@@ -165,16 +177,23 @@ PointDistance max_point_distance(ArrayArea& area, const CompletedPicture& a,
                                  const CompletedPicture& b) {
     const Entry called(area, Group::inbetween);
     check_same_structure(area, a, b);
+    geometry::ShortMath math(area.supervisor());
+    emu::Fpu& fpu = math.fpu();
+    using emu::Operand;
     PointDistance worst;
+    emu::Real4 largest = geometry::short_zero;
     for (std::size_t k = 0; k < a.parts.size(); ++k) {
         const UpicArray ua(area, a.parts[k].handle);
         const UpicArray ub(area, b.parts[k].handle);
         for (const int r : upic_ops::rows_in_use(ua)) {
-            const UpicPoint p = ua.point(r);
-            const UpicPoint q = ub.point(r);
-            const double d = std::hypot(p.x - q.x, p.y - q.y);
-            if (d > worst.distance) {
-                worst = {d, a.parts[k].b, r};
+            const UpicArray::PointE p = ua.point_e(r);
+            const UpicArray::PointE q = ub.point_e(r);
+            const emu::Real4 dx = fpu.subtract(fpu.load(p.x), q.x, Operand::storage);
+            const emu::Real4 dy = fpu.subtract(fpu.load(p.y), q.y, Operand::storage);
+            const emu::Real4 d = math.length(dx, dy);
+            if (fpu.compare(d, largest, Operand::storage) == emu::HfpCompare::high) {
+                largest = fpu.store(d);
+                worst = {d.to_double(), a.parts[k].b, r};
             }
         }
     }

@@ -16,20 +16,21 @@
 
 namespace anim {
 
-// T = FLOAT(I) / FLOAT(N + 1), a REAL*4 result: the place of in-between i of n.
-double inbetween_fraction(int i, int n);
+// T = FLOAT(I) / FLOAT(N + 1), a REAL*4 result (the two FLOATs and a DER, executed): the
+// place of in-between i of n.
+emu::Real4 inbetween_fraction(emu::Supervisor& supervisor, int i, int n);
 
 // One in-between at t, the point loop both inbetween_points and the sequence interpreter use:
 // each part a copy of the part of `from` in the same place (named A = name, FRAME = frame), its
-// points in use moved to pa + t (pb - pa) truncated, I from `from`, the loop charged as
-// geometry_cost.cpp's interpolate_in_place. The structure is the caller's to check; a failure
+// points in use moved to pa + t (pb - pa), I from `from`, the loop geometry_cost.cpp's
+// interpolate_in_place executed. The structure is the caller's to check; a failure
 // frees the parts already made.
 struct InbetweenPicture {
     CompletedPicture picture;
     int points = 0; // rows moved
 };
 InbetweenPicture inbetween_at(ArrayArea& area, const CompletedPicture& from,
-                              const CompletedPicture& to, double t, std::string_view name,
+                              const CompletedPicture& to, emu::Real4 t, std::string_view name,
                               std::uint16_t frame);
 
 // n pictures between `from` and `to` (two completed pictures of the same structure: the same
@@ -48,7 +49,7 @@ std::vector<CompletedPicture> inbetween_angles(ArrayArea& area, const SpicArray&
                                                std::uint16_t first_frame);
 
 // The largest distance between corresponding points (rows in use) of two pictures of the same
-// structure, and where it is.
+// structure, and where it is: SQRT(DX*DX + DY*DY) for each pair, compared (CER).
 struct PointDistance {
     double distance = 0.0;
     std::string b; // the part

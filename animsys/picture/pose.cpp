@@ -6,15 +6,12 @@
 #include "animsys/picture/pose.h"
 
 #include "animsys/core/routines.h"
-
 #include "animsys/core/upic_array.h"
 #include "animsys/picture/geometry_cost.h"
 #include "animsys/picture/spic_ops.h"
 #include "animsys/picture/upic_ops.h"
-#include "emulator/hfp/hfp.h"
 
 #include <optional>
-#include <tuple>
 
 namespace anim {
 
@@ -28,23 +25,38 @@ std::string table_text(ArrayArea& area, const AngleTable& table) {
     return "angle table " + area.name(table.handle());
 }
 
+using emu::Operand;
+using emu::Real4;
+
 // One part to be made: the node, its stored UPIC, the new coordinates of its rows in use.
 struct Planned {
     int row = 0;
     std::string b;
     UpicArray source;
     std::vector<int> rows;
-    std::vector<UpicPoint> points;
+    std::vector<UpicArray::PointE> points;
 };
 
-// What every phase of compute_pose reads: the SPIC, its nodes in pre-order, its last row.
+// What every phase of compute_pose reads: the SPIC, its nodes in pre-order, its last row, and
+// the unit the arithmetic runs on.
 struct PoseContext {
     ArrayArea& area;
     const SpicArray& spic;
     const std::vector<SpicNode>& nodes;
     const std::string& spic_text;
     std::size_t last;
+    geometry::ShortMath& math;
 };
+
+// An exponent overflow since `before` (a result beyond short floating point) refused, naming
+// the node and what was being computed.
+void check_range(const PoseContext& pose, std::uint64_t before, const SpicNode& n,
+                 const std::string& what) {
+    if (pose.math.overflows() != before) {
+        throw ArrayError(pose.spic_text + ", row " + std::to_string(n.row) + " (" + n.name + "), " +
+                         what + " would leave short floating point (an exponent " + "overflow)");
+    }
+}
 
 // Every node's UPIC in core (by row); B names that can name the frame's arrays.
 std::vector<std::optional<UpicArray>> node_upics(const PoseContext& pose,
@@ -74,14 +86,15 @@ std::vector<std::optional<UpicArray>> node_upics(const PoseContext& pose,
 
 // Each node's own angle and whether its hinges are free, by row.
 struct RowValues {
-    std::vector<double> own;
+    std::vector<Real4> own;
     std::vector<bool> free_hinges;
 };
 
 // The table's rows (R-A1, R-A6): each segment row names nodes, or is ignored.
 RowValues table_row_values(const PoseContext& pose, const AngleTable& table,
                            const PoseValues& values, std::vector<IgnoredRow>& ignored) {
-    RowValues out{std::vector<double>(pose.last + 1, 0.0), std::vector<bool>(pose.last + 1, false)};
+    RowValues out{std::vector<Real4>(pose.last + 1, geometry::short_zero),
+                  std::vector<bool>(pose.last + 1, false)};
     const int nu = table.rows_used();
     for (int r = 1; r <= nu; ++r) {
         if (table.row_kind(r) != AngleRowKind::segment) {
@@ -112,23 +125,37 @@ RowValues table_row_values(const PoseContext& pose, const AngleTable& table,
     return out;
 }
 
-// The limbs (R-A1, R-A4): pre-order, so a father is placed before its sons.
-std::vector<Affine> place_limbs(const PoseContext& pose,
-                                const std::vector<std::optional<UpicArray>>& upic,
-                                const RowValues& values) {
+// Each node's map (R-A1-R-A4), pre-order, so a father is placed before its sons. The whole
+// picture's move (R-A2, R-A3) is folded into every node's map, so that a son's pivot lands on
+// the very point its father's hinge was computed to (a product of two truncated maps would miss
+// it by a digit): a node's points go to Q + S R(PHI + DTHETA) (x - its stored pivot), where Q is
+// P + (DX, DY) for the principal node and the father's hinge through the father's map for any
+// other. The statements for a node: the hinge through the father's map (the general point
+// statements) or QX = PX + DX, QY = PY + DY (LE, AE, STE each); PHI = PHI(F) + V (LE, AE, STE;
+// PHI(F) is 0 under free hinges); T = PHI + DTHETA (LE, AE, STE); SIN and COS of T;
+// A = D = S*C, C = S*SIN (LE, ME, STE each), B = -C (LCER, STE).
+std::vector<Affine> node_maps(const PoseContext& pose,
+                              const std::vector<std::optional<UpicArray>>& upic,
+                              const RowValues& values, const PoseValues& whole) {
     emu::Supervisor& sup = pose.area.supervisor();
-    std::vector<double> phi(pose.last + 1, 0.0);
-    std::vector<Affine> limb(pose.last + 1);
+    emu::Fpu& fpu = pose.math.fpu();
+    const auto statement = [&fpu](Real4 a, Real4 b) {
+        return fpu.store(fpu.add(fpu.load(a), b, Operand::storage));
+    };
+    std::vector<Real4> phi(pose.last + 1, geometry::short_zero);
+    std::vector<Affine> map(pose.last + 1);
     for (const SpicNode& n : pose.nodes) {
         sup.charge(geometry::node_profile());
         if (!upic_node(n.kind)) {
             continue;
         }
-        const UpicPoint pivot = upic[n.row]->point(UpicArray::pivot_row);
-        double qx = pivot.x;
-        double qy = pivot.y;
-        double inherited = 0.0;
-        if (n.row != SpicArray::principal_row) {
+        const std::uint64_t overflows = pose.math.overflows();
+        const UpicArray::PointE pivot = upic[n.row]->point_e(UpicArray::pivot_row);
+        UpicArray::PointE q;
+        Real4 inherited = geometry::short_zero;
+        if (n.row == SpicArray::principal_row) {
+            q = {statement(pivot.x, whole.dx), statement(pivot.y, whole.dy)};
+        } else {
             const int owner = spic_ops::hinge_owner(pose.spic, n.row);
             const UpicArray& father = *upic[static_cast<std::size_t>(owner)];
             if (n.hinge < 2 || n.hinge > father.hinges_used() + 1) {
@@ -137,71 +164,47 @@ std::vector<Affine> place_limbs(const PoseContext& pose,
                                  pose.area.name(father.handle()) + " (rows 2-" +
                                  std::to_string(father.hinges_used() + 1) + ")");
             }
-            const UpicPoint hinge = father.point(n.hinge);
-            std::tie(qx, qy) = limb[static_cast<std::size_t>(owner)].apply(hinge.x, hinge.y);
+            q = map[static_cast<std::size_t>(owner)].apply(fpu, father.point_e(n.hinge));
             inherited = values.free_hinges[static_cast<std::size_t>(owner)]
-                            ? 0.0
+                            ? geometry::short_zero
                             : phi[static_cast<std::size_t>(owner)];
         }
-        phi[n.row] = inherited + values.own[n.row];
-        const geometry::SinCos sc = geometry::fortran_sin_cos(sup, phi[n.row]);
-        limb[n.row] = Affine{.a = sc.cos,
-                             .b = -sc.sin,
-                             .c = sc.sin,
-                             .d = sc.cos,
-                             .u = pivot.x,
-                             .v = pivot.y,
-                             .e = qx,
-                             .f = qy};
+        phi[n.row] = statement(inherited, values.own[n.row]);
+        const geometry::SinCos sc = pose.math.sin_cos_degrees(statement(phi[n.row], whole.dtheta));
+        const Real4 s_cos =
+            fpu.store(fpu.multiply(fpu.load(whole.scale), sc.cos, Operand::storage));
+        const Real4 s_sin =
+            fpu.store(fpu.multiply(fpu.load(whole.scale), sc.sin, Operand::storage));
+        map[n.row] = Affine{.a = s_cos,
+                            .b = fpu.store(fpu.negate(s_sin)),
+                            .c = s_sin,
+                            .d = s_cos,
+                            .u = pivot.x,
+                            .v = pivot.y,
+                            .e = q.x,
+                            .f = q.y};
+        check_range(pose, overflows, n, "its map");
     }
-    return limb;
+    return map;
 }
 
-// The reserved rows (R-A2, R-A3), about the principal node's stored pivot.
-Affine whole_picture(emu::Supervisor& sup, const std::vector<std::optional<UpicArray>>& upic,
-                     const PoseValues& values) {
-    const UpicPoint p = upic[SpicArray::principal_row]->point(UpicArray::pivot_row);
-    const geometry::SinCos w = geometry::fortran_sin_cos(sup, values.dtheta);
-    const double s = values.scale;
-    return Affine{.a = s * w.cos,
-                  .b = -s * w.sin,
-                  .c = s * w.sin,
-                  .d = s * w.cos,
-                  .u = p.x,
-                  .v = p.y,
-                  .e = p.x + values.dx,
-                  .f = p.y + values.dy};
-}
-
-// Every new coordinate, checked before anything is allocated.
+// Every new coordinate, checked before anything is allocated: the general point statements
+// for each row in use, through the node's map.
 std::vector<Planned> plan_parts(const PoseContext& pose,
                                 const std::vector<std::optional<UpicArray>>& upic,
-                                const std::vector<Affine>& limb, const Affine& whole,
-                                const std::string& column) {
+                                const std::vector<Affine>& map, const std::string& column) {
+    emu::Fpu& fpu = pose.math.fpu();
     std::vector<Planned> plan;
     for (const SpicNode& n : pose.nodes) {
         if (!upic_node(n.kind)) {
             continue;
         }
         Planned part{.row = n.row, .b = n.name, .source = *upic[n.row], .rows = {}, .points = {}};
-        const Affine map = compose(whole, limb[n.row]);
         part.rows = upic_ops::rows_in_use(part.source);
         for (const int r : part.rows) {
-            UpicPoint q = part.source.point(r);
-            const auto [x, y] = map.apply(q.x, q.y);
-            for (const double v : {x, y}) {
-                const emu::HfpCondition c =
-                    emu::to_hfp_short(v, emu::HfpRounding::truncate).condition;
-                if (c == emu::HfpCondition::exponent_overflow ||
-                    c == emu::HfpCondition::not_finite) {
-                    throw ArrayError(pose.spic_text + ", row " + std::to_string(n.row) + " (" +
-                                     n.name + "), " + column + ": UPIC row " + std::to_string(r) +
-                                     " would leave short floating point");
-                }
-            }
-            q.x = x;
-            q.y = y;
-            part.points.push_back(q);
+            const std::uint64_t overflows = pose.math.overflows();
+            part.points.push_back(map[n.row].apply(fpu, part.source.point_e(r)));
+            check_range(pose, overflows, n, column + ": UPIC row " + std::to_string(r));
         }
         plan.push_back(std::move(part));
     }
@@ -233,7 +236,7 @@ void make_arrays(const PoseContext& pose, const std::vector<Planned>& plan,
             geometry::upic_loop_profile(geometry::PointLoop::transform_in_place, out.rows_used(),
                                         out.hinges_allowed(), out.hinges_used()));
         for (std::size_t i = 0; i < plan[k].rows.size(); ++i) {
-            out.set_point(plan[k].rows[i], plan[k].points[i], emu::HfpRounding::truncate);
+            out.set_point_e(plan[k].rows[i], plan[k].points[i]);
         }
         result.points += static_cast<int>(plan[k].rows.size());
     }
@@ -250,51 +253,73 @@ PoseValues column_values(ArrayArea& area, const AngleTable& table, int key) {
                                   : " is past NKU " + std::to_string(nku)) +
                          " (key frames 1-" + std::to_string(nku) + ")");
     }
+    geometry::ShortMath math(area.supervisor());
+    emu::Fpu& fpu = math.fpu();
     PoseValues values;
     const int nu = table.rows_used();
-    values.segment.assign(static_cast<std::size_t>(nu), 0.0);
+    values.segment.assign(static_cast<std::size_t>(nu), geometry::short_zero);
     for (int r = 1; r <= nu; ++r) {
         const AngleRowKind kind = table.row_kind(r);
         if (kind == AngleRowKind::segment) {
-            values.segment[static_cast<std::size_t>(r - 1)] = table.value(r, key);
+            values.segment[static_cast<std::size_t>(r - 1)] = table.value_e(r, key);
             continue;
         }
         // A reserved row: the changes since the previous key frame, summed (a product for
-        // SCALE) over key frames 1..k.
+        // SCALE) over key frames 1..k in a register: LE the total; AE (ME) each V(J); STE.
         area.supervisor().charge(geometry::column_sum_profile(static_cast<std::uint64_t>(key)));
-        for (int j = 1; j <= key; ++j) {
-            const double v = table.value(r, j);
-            switch (kind) {
-            case AngleRowKind::xaxis:
-                values.dx += v;
-                break;
-            case AngleRowKind::yaxis:
-                values.dy += v;
-                break;
-            case AngleRowKind::rotate:
-                values.dtheta += v;
-                break;
-            case AngleRowKind::scale:
-                if (!(v > 0.0)) {
-                    throw ArrayError(table_text(area, table) + ", row " + std::to_string(r) +
-                                     " (SCALE), column " + std::to_string(j) + ": " +
-                                     std::to_string(v) + " is not above 0");
-                }
-                values.scale *= v;
-                break;
-            case AngleRowKind::segment:
-                break;
-            }
+        Real4* total = nullptr;
+        switch (kind) {
+        case AngleRowKind::xaxis:
+            total = &values.dx;
+            break;
+        case AngleRowKind::yaxis:
+            total = &values.dy;
+            break;
+        case AngleRowKind::rotate:
+            total = &values.dtheta;
+            break;
+        case AngleRowKind::scale:
+            total = &values.scale;
+            break;
+        case AngleRowKind::segment:
+            continue;
         }
+        Real4 sum = fpu.load(*total);
+        for (int j = 1; j <= key; ++j) {
+            const Real4 v = table.value_e(r, j);
+            if (kind != AngleRowKind::scale) {
+                sum = fpu.add(sum, v, Operand::storage);
+                continue;
+            }
+            // IF (V(J) .LE. 0.) GO TO error: LE F2,V ; LTER F2,F2 ; BC.
+            fpu.test(fpu.load(v));
+            area.supervisor().charge(emu::Op::BC_not_taken);
+            if (v.to_double() <= 0.0) {
+                throw ArrayError(table_text(area, table) + ", row " + std::to_string(r) +
+                                 " (SCALE), column " + std::to_string(j) + ": " +
+                                 std::to_string(v.to_double()) + " is not above 0");
+            }
+            sum = fpu.multiply(sum, v, Operand::storage);
+        }
+        *total = fpu.store(sum);
     }
     return values;
 }
 
-PoseValues interpolate(const PoseValues& from, const PoseValues& to, double t) {
+PoseValues interpolate(emu::Supervisor& supervisor, const PoseValues& from, const PoseValues& to,
+                       Real4 t) {
     if (from.segment.size() != to.segment.size()) {
         throw ArrayError("the two columns to interpolate come from tables of different rows");
     }
-    const auto lerp = [t](double a, double b) { return a + t * (b - a); };
+    geometry::ShortMath math(supervisor);
+    emu::Fpu& fpu = math.fpu();
+    // V = A + T*(B - A): LE F0,B ; SE F0,A ; ME F0,T ; AE F0,A ; STE F0,V; LA and BCT a value.
+    const auto lerp = [&](Real4 a, Real4 b) {
+        const Real4 d = fpu.subtract(fpu.load(b), a, Operand::storage);
+        supervisor.charge(emu::Op::LA);
+        supervisor.charge(emu::Op::BCT);
+        return fpu.store(fpu.add(fpu.multiply(d, t, Operand::storage), a, Operand::storage));
+    };
     PoseValues v;
     for (std::size_t k = 0; k < from.segment.size(); ++k) {
         v.segment.push_back(lerp(from.segment[k], to.segment[k]));
@@ -335,13 +360,14 @@ FrameResult compute_pose(ArrayArea& area, const SpicArray& spic, const AngleTabl
                          "the table's rows");
     }
     const std::vector<SpicNode> nodes = spic.nodes();
-    const PoseContext pose{area, spic, nodes, spic_text, static_cast<std::size_t>(spic.last_row())};
+    geometry::ShortMath math(sup);
+    const PoseContext pose{area, spic, nodes, spic_text, static_cast<std::size_t>(spic.last_row()),
+                           math};
     const std::vector<std::optional<UpicArray>> upic = node_upics(pose, frame_set, frame);
     FrameResult result;
     const RowValues own = table_row_values(pose, table, values, result.ignored);
-    const std::vector<Affine> limb = place_limbs(pose, upic, own);
     const std::vector<Planned> plan =
-        plan_parts(pose, upic, limb, whole_picture(sup, upic, values), column);
+        plan_parts(pose, upic, node_maps(pose, upic, own, values), column);
     make_arrays(pose, plan, frame_set, frame, result);
     result.cpu_ns = sup.cpu().total_ns() - before;
     return result;

@@ -25,12 +25,14 @@
 // - A row naming no node of the SPIC, or naming a label (which has no pivot), is ignored (R-A6)
 //   and reported. A SPIC whose UPIC nodes repeat a B name is refused: a frame's arrays are
 //   named by B (layouts.md section 6).
-// The arithmetic is double; every stored coordinate is truncated to short HFP, and SIN and COS
-// are those of the FORTRAN library (geometry_cost.h). Every step is charged on the cost model.
+// The arithmetic is REAL*4 as the 360/44 did it (short_math.h): every operation truncates, SIN
+// and COS are the FORTRAN library's, and each instruction is charged as it is executed; the
+// statements are written out in pose.cpp.
 #pragma once
 
 #include "animsys/core/angle_table.h"
 #include "animsys/core/spic_array.h"
+#include "animsys/picture/short_math.h"
 #include "emulator/core/ticks.h"
 
 #include <cstdint>
@@ -71,18 +73,20 @@ struct FrameResult {
 // The values one picture is computed from: V(k) of each table row (index row - 1; reserved
 // rows unused) and the whole-SPIC totals since the stored position.
 struct PoseValues {
-    std::vector<double> segment;
-    double dx = 0.0;
-    double dy = 0.0;
-    double dtheta = 0.0;
-    double scale = 1.0;
+    std::vector<emu::Real4> segment;
+    emu::Real4 dx = geometry::short_zero;
+    emu::Real4 dy = geometry::short_zero;
+    emu::Real4 dtheta = geometry::short_zero;
+    emu::Real4 scale = geometry::short_one;
 };
 
 // Column `key` of the table (1..NKU). Refused with ArrayError naming the table and the column
-// when the column is past NKU, and naming the row too when a SCALE total is not above 0.
+// when the column is past NKU, and naming the row too when a SCALE value is not above 0.
 PoseValues column_values(ArrayArea& area, const AngleTable& table, int key);
-// The linear interpolation of every value, t in [0, 1] (the angle-column way of R-A5).
-PoseValues interpolate(const PoseValues& from, const PoseValues& to, double t);
+// The linear interpolation of every value, a + t (b - a), t in [0, 1] (the angle-column way of
+// R-A5), executed on the supervisor's unit.
+PoseValues interpolate(emu::Supervisor& supervisor, const PoseValues& from, const PoseValues& to,
+                       emu::Real4 t);
 
 // R-A1-R-A4, R-A6: the completed picture of column `key`, named frame_set, FRAME = key.
 FrameResult compute_frame(ArrayArea& area, const SpicArray& spic, const AngleTable& table, int key,

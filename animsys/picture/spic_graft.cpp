@@ -2,8 +2,8 @@
 #include "animsys/picture/spic_graft.h"
 
 #include "animsys/core/routines.h"
-
 #include "animsys/picture/geometry_cost.h"
+#include "animsys/picture/short_math.h"
 #include "animsys/picture/spic_ops.h"
 
 #include <map>
@@ -22,7 +22,7 @@ std::string where(const SpicArray& spic, int row) {
 
 // The hinge a graft's root hangs on: row `hinge_row` of the UPIC of father_row's nearest UPIC
 // node (father_row itself, or the first UPIC ancestor of a label).
-UpicPoint graft_hinge(ArrayArea& area, const SpicArray& target, int father_row, int hinge_row) {
+UpicArray::PointE graft_hinge(ArrayArea& area, const SpicArray& target, int father_row, int hinge_row) {
     int owner = father_row;
     while (owner != 0 && !is_upic(target.node(owner).kind)) {
         owner = target.node(owner).father;
@@ -37,14 +37,14 @@ UpicPoint graft_hinge(ArrayArea& area, const SpicArray& target, int father_row, 
                          " is no hinge in use of its UPIC (rows 2-" +
                          std::to_string(u.hinges_used() + 1) + ")");
     }
-    return u.point(hinge_row);
+    return u.point_e(hinge_row);
 }
 
 // Copies the branch under source_row into target as a son of father_row (the root's HFN
 // hinge_row; the others keep theirs), then translates it onto the hinge. Returns the root's row.
 int graft(ArrayArea& area, SpicArray& target, int father_row, int hinge_row,
           const SpicArray& source, int source_row) {
-    const UpicPoint hinge = graft_hinge(area, target, father_row, hinge_row);
+    const UpicArray::PointE hinge = graft_hinge(area, target, father_row, hinge_row);
     if (!is_upic(source.node(source_row).kind)) {
         throw ArrayError(where(source, source_row) +
                          " is a label; a branch is grafted by a UPIC node");
@@ -75,8 +75,11 @@ int graft(ArrayArea& area, SpicArray& target, int father_row, int hinge_row,
             root = root == 0 ? made : root;
             area.supervisor().charge(geometry::node_profile());
         }
-        const UpicPoint pivot = node_upic(area, target, root).point(UpicArray::pivot_row);
-        translate_branch(area, target, root, hinge.x - pivot.x, hinge.y - pivot.y);
+        // DX = HX - PX, DY = HY - PY, then the branch moved onto the hinge.
+        const UpicArray::PointE pivot = node_upic(area, target, root).point_e(UpicArray::pivot_row);
+        geometry::ShortMath math(area.supervisor());
+        translate_branch(area, target, root, math.difference(hinge.x, pivot.x),
+                         math.difference(hinge.y, pivot.y));
     } catch (...) {
         if (root != 0) {
             target.delete_branch(root);

@@ -5,11 +5,9 @@
 #include "animsys/picture/spic_ops.h"
 
 #include "animsys/core/routines.h"
-
 #include "animsys/picture/geometry_cost.h"
 
 #include <algorithm>
-#include <cmath>
 #include <string>
 
 namespace anim::spic_ops {
@@ -45,42 +43,37 @@ std::vector<UpicArray> branch_upics(ArrayArea& area, const SpicArray& spic, int 
     return upics;
 }
 
-std::pair<double, double> centre_of(ArrayArea& area, const SpicArray& spic, int row,
-                                    const Centre& centre) {
+UpicArray::PointE centre_of(ArrayArea& area, const SpicArray& spic, int row, const Centre& centre) {
     if (centre) {
-        return *centre;
+        return {geometry::given(centre->first, "centre X"),
+                geometry::given(centre->second, "centre Y")};
     }
     if (!upic_node(spic.node(row).kind)) {
         throw ArrayError(row_text(spic, row) +
                          " is a label, which has no pivot: give the centre of the move");
     }
-    const UpicPoint p = node_upic(area, spic, row).point(UpicArray::pivot_row);
-    return {p.x, p.y};
+    return node_upic(area, spic, row).point_e(UpicArray::pivot_row);
 }
 
-// Every UPIC of the branch through one map. The maps are computed and checked for every array
-// before the first is written (transform checks its own array; the others are dry-run here).
+// Every UPIC of the branch through one map. The new points of every array are computed and
+// checked before the first is stored (an exponent overflow in any refuses the whole move).
 void move_branch(ArrayArea& area, SpicArray& spic, int row, const Affine& map,
-                 geometry::PointLoop loop) {
+                 geometry::PointLoop loop, geometry::ShortMath& math) {
     std::vector<UpicArray> upics = branch_upics(area, spic, row);
-    for (const UpicArray& u : upics) {
-        for (const int r : upic_ops::rows_in_use(u)) {
-            const UpicPoint p = u.point(r);
-            const auto [x, y] = map.apply(p.x, p.y);
-            if (!std::isfinite(x) || !std::isfinite(y) || std::fabs(x) > 7.0e75 ||
-                std::fabs(y) > 7.0e75) {
-                throw ArrayError(row_text(spic, row) + ": UPIC " + area.name(u.handle()) +
-                                 ", row " + std::to_string(r) +
-                                 " would leave short floating point");
-            }
-        }
-    }
     const auto nodes = static_cast<std::uint64_t>(branch_rows(spic, row).size());
     for (std::uint64_t k = 0; k < nodes; ++k) {
         area.supervisor().charge(geometry::node_profile());
     }
-    for (UpicArray& u : upics) {
-        upic_ops::transform(u, map, loop);
+    std::vector<upic_ops::Moved> moved;
+    for (const UpicArray& u : upics) {
+        try {
+            moved.push_back(upic_ops::transformed(u, map, loop, math));
+        } catch (const ArrayError& e) {
+            throw ArrayError(row_text(spic, row) + ": " + e.what());
+        }
+    }
+    for (std::size_t k = 0; k < upics.size(); ++k) {
+        upic_ops::store(upics[k], moved[k]);
     }
 }
 
@@ -186,12 +179,17 @@ int attach(ArrayArea& area, SpicArray& spic, int father_row, std::string_view b_
                          " is not a hinge of UPIC " + area.name(father_upic.handle()) +
                          " (rows 2-" + std::to_string(father_upic.hinges_used() + 1) + ")");
     }
-    const UpicPoint hinge = father_upic.point(hinge_row);
-    const UpicPoint pivot = son.point(UpicArray::pivot_row);
+    const UpicArray::PointE hinge = father_upic.point_e(hinge_row);
+    const UpicArray::PointE pivot = son.point_e(UpicArray::pivot_row);
     const int row = spic.add_son(father_row, b_name, a_name, hinge_row);
     area.supervisor().charge(geometry::node_profile());
-    // R-S2: the son's pivot is affixed to the hinge.
-    upic_ops::translate(son, hinge.x - pivot.x, hinge.y - pivot.y);
+    // R-S2: the son's pivot is affixed to the hinge: DX = HX - PX, DY = HY - PY (LE, SE, STE
+    // each), then the translation loop.
+    geometry::ShortMath math(area.supervisor());
+    emu::Fpu& fpu = math.fpu();
+    const Real4 dx = fpu.store(fpu.subtract(fpu.load(hinge.x), pivot.x, emu::Operand::storage));
+    const Real4 dy = fpu.store(fpu.subtract(fpu.load(hinge.y), pivot.y, emu::Operand::storage));
+    upic_ops::transform(son, Affine::translation(dx, dy), geometry::PointLoop::translate_in_place);
     return row;
 }
 
@@ -272,10 +270,11 @@ void relocate_pivot(ArrayArea& area, SpicArray& spic, int row, double x, double 
 
 void rotate_branch(ArrayArea& area, SpicArray& spic, int row, double degrees, Centre centre) {
     const Entry called(area, Group::spic_ops);
-    const auto [cx, cy] = centre_of(area, spic, row, centre);
-    const geometry::SinCos sc = geometry::fortran_sin_cos(area.supervisor(), degrees);
-    move_branch(area, spic, row, Affine::rotation(sc, cx, cy),
-                geometry::PointLoop::transform_in_place);
+    const UpicArray::PointE c = centre_of(area, spic, row, centre);
+    geometry::ShortMath math(area.supervisor());
+    const geometry::SinCos sc = math.sin_cos_degrees(geometry::given(degrees, "rotation angle"));
+    move_branch(area, spic, row, Affine::rotation(math.fpu(), sc, c.x, c.y),
+                geometry::PointLoop::transform_in_place, math);
 }
 
 void scale_branch(ArrayArea& area, SpicArray& spic, int row, double factor, Centre centre) {
@@ -284,15 +283,25 @@ void scale_branch(ArrayArea& area, SpicArray& spic, int row, double factor, Cent
         throw ArrayError(row_text(spic, row) + ": scale factor " + std::to_string(factor) +
                          " is not above 0");
     }
-    const auto [cx, cy] = centre_of(area, spic, row, centre);
-    move_branch(area, spic, row, Affine::scaling(factor, cx, cy),
-                geometry::PointLoop::scale_in_place);
+    const UpicArray::PointE c = centre_of(area, spic, row, centre);
+    geometry::ShortMath math(area.supervisor());
+    move_branch(area, spic, row, Affine::scaling(geometry::given(factor, "scale factor"), c.x, c.y),
+                geometry::PointLoop::scale_in_place, math);
 }
 
 void translate_branch(ArrayArea& area, SpicArray& spic, int row, double dx, double dy) {
     const Entry called(area, Group::spic_ops);
+    geometry::ShortMath math(area.supervisor());
+    move_branch(area, spic, row,
+                Affine::translation(geometry::given(dx, "DX"), geometry::given(dy, "DY")),
+                geometry::PointLoop::translate_in_place, math);
+}
+
+void translate_branch(ArrayArea& area, SpicArray& spic, int row, Real4 dx, Real4 dy) {
+    const Entry called(area, Group::spic_ops);
+    geometry::ShortMath math(area.supervisor());
     move_branch(area, spic, row, Affine::translation(dx, dy),
-                geometry::PointLoop::translate_in_place);
+                geometry::PointLoop::translate_in_place, math);
 }
 
 namespace {
@@ -326,15 +335,22 @@ void translate_spic(ArrayArea& area, SpicArray& spic, double dx, double dy) {
 std::vector<JointGap> joint_gaps(ArrayArea& area, const SpicArray& spic) {
     const Entry called(area, Group::spic_ops);
     std::vector<JointGap> gaps;
+    geometry::ShortMath math(area.supervisor());
+    emu::Fpu& fpu = math.fpu();
     for (const SpicNode& n : spic.nodes()) {
         if (n.row == SpicArray::principal_row || !upic_node(n.kind)) {
             continue;
         }
-        const UpicPoint pivot = node_upic(area, spic, n.row).point(UpicArray::pivot_row);
-        const UpicPoint hinge = node_upic(area, spic, hinge_owner(spic, n.row)).point(n.hinge);
-        const double d = std::hypot(pivot.x - hinge.x, pivot.y - hinge.y);
-        if (d != 0.0) {
-            gaps.push_back({n.row, d});
+        const UpicArray::PointE pivot = node_upic(area, spic, n.row).point_e(UpicArray::pivot_row);
+        const UpicArray::PointE hinge =
+            node_upic(area, spic, hinge_owner(spic, n.row)).point_e(n.hinge);
+        // LE ; SE for X and Y, then SQRT(DX*DX + DY*DY); LTER and BC on the length.
+        const Real4 dx = fpu.subtract(fpu.load(pivot.x), hinge.x, emu::Operand::storage);
+        const Real4 dy = fpu.subtract(fpu.load(pivot.y), hinge.y, emu::Operand::storage);
+        const Real4 d = fpu.test(math.length(dx, dy));
+        area.supervisor().charge(emu::Op::BC_not_taken);
+        if (d.to_double() != 0.0) {
+            gaps.push_back({n.row, d.to_double()});
         }
     }
     return gaps;

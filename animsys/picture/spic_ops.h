@@ -63,6 +63,8 @@ using Centre = std::optional<std::pair<double, double>>;
 void rotate_branch(ArrayArea& area, SpicArray& spic, int row, double degrees, Centre centre = {});
 void scale_branch(ArrayArea& area, SpicArray& spic, int row, double factor, Centre centre = {});
 void translate_branch(ArrayArea& area, SpicArray& spic, int row, double dx, double dy);
+// The same by a computed move (short results of the arithmetic, taken as they are).
+void translate_branch(ArrayArea& area, SpicArray& spic, int row, emu::Real4 dx, emu::Real4 dy);
 // R-S2: the whole SPIC about the principal node's pivot (or a centre the user chooses).
 void rotate_spic(ArrayArea& area, SpicArray& spic, double degrees, Centre centre = {});
 void scale_spic(ArrayArea& area, SpicArray& spic, double factor, Centre centre = {});

@@ -10,33 +10,40 @@
 
 #include "animsys/core/upic_array.h"
 #include "animsys/picture/geometry_cost.h"
+#include "animsys/picture/short_math.h"
 
 #include <utility>
 #include <vector>
 
 namespace anim {
 
-// A map of the table in R-U6's form: the centre (u, v) to the origin, the linear part, then to
-// (e, f): x' = a(x-u) + b(y-v) + e, y' = c(x-u) + d(y-v) + f.
-struct Affine {
-    double a = 1.0, b = 0.0, c = 0.0, d = 1.0;
-    double u = 0.0, v = 0.0;
-    double e = 0.0, f = 0.0;
+using emu::Real4;
 
-    std::pair<double, double> apply(double x, double y) const {
-        const double dx = x - u;
-        const double dy = y - v;
-        return {a * dx + b * dy + e, c * dx + d * dy + f};
-    }
-    // A rotation counterclockwise about (cx, cy) by the angle whose SIN and COS are given.
-    static Affine rotation(const geometry::SinCos& sc, double cx, double cy);
+// A map of the table in R-U6's form: the centre (u, v) to the origin, the linear part, then to
+// (e, f): x' = a(x-u) + b(y-v) + e, y' = c(x-u) + d(y-v) + f, every element a short number.
+struct Affine {
+    Real4 a = geometry::short_one, b = geometry::short_zero;
+    Real4 c = geometry::short_zero, d = geometry::short_one;
+    Real4 u = geometry::short_zero, v = geometry::short_zero;
+    Real4 e = geometry::short_zero, f = geometry::short_zero;
+
+    // One point through the map, the statements of `loop` executed (geometry_cost.cpp lists
+    // them): transform_in_place the general form; translate_in_place x + e, y + f (a map made
+    // by translation()); scale_in_place a(x-u) + e, d(y-v) + f (a map made by scaling()).
+    UpicArray::PointE
+    apply(emu::Fpu& fpu, UpicArray::PointE p,
+          geometry::PointLoop loop = geometry::PointLoop::transform_in_place) const;
+    // A rotation counterclockwise about (cx, cy) by the angle whose SIN and COS are given: the
+    // matrix (C, -S; S, C), -S by LCER.
+    static Affine rotation(emu::Fpu& fpu, const geometry::SinCos& sc, Real4 cx, Real4 cy);
     // A scale by `factor` about (cx, cy).
-    static Affine scaling(double factor, double cx, double cy);
-    static Affine translation(double dx, double dy);
+    static Affine scaling(Real4 factor, Real4 cx, Real4 cy);
+    static Affine translation(Real4 dx, Real4 dy);
 };
 
-// outer after inner, in the same form (the centre is inner's).
-Affine compose(const Affine& outer, const Affine& inner);
+// outer after inner, in the same form (the centre is inner's): the product of the matrices
+// (ME, ME, AER for each element) and inner's (e, f) through outer.
+Affine compose(emu::Fpu& fpu, const Affine& outer, const Affine& inner);
 
 namespace upic_ops {
 
@@ -61,18 +68,32 @@ std::vector<std::pair<int, int>> skeleton(const UpicArray& upic);
 // HA+2 for an end limb. ArrayError when the UPIC has neither.
 std::pair<int, int> skeleton_reference(const UpicArray& upic);
 // Its direction in degrees, counterclockwise from +x, in (-180, 180].
+// ATAN2 of the vector, in degrees (the library's ATAN2 and a multiply by 180/pi).
 double skeleton_angle(const UpicArray& upic);
 
 // R-U6: rotation by `degrees` counterclockwise about (cx, cy), every row in use (hinges and
 // flesh): the centre translated to the origin, rotated, translated back.
 void rotate(UpicArray& upic, double degrees, double cx, double cy);
 void translate(UpicArray& upic, double dx, double dy);
+// The same by a computed move (short results of the arithmetic, taken as they are).
+void translate(UpicArray& upic, Real4 dx, Real4 dy);
 // A scale about (cx, cy); a factor that is not above 0 is refused.
 void scale(UpicArray& upic, double factor, double cx, double cy);
-// Any map, every row in use, charged as `loop` (an in-place loop). Every new coordinate is
+// Any map, every row in use, computed as `loop` (an in-place loop). Every new coordinate is
 // computed and checked before the first is stored.
 void transform(UpicArray& upic, const Affine& map,
                geometry::PointLoop loop = geometry::PointLoop::transform_in_place);
+
+// The two halves of transform, for a move of several arrays that must all be checked before
+// any is stored: every row in use through the map, the loop charged, an exponent overflow
+// refused with ArrayError naming the UPIC, the row and the coordinate; then the stores.
+struct Moved {
+    std::vector<int> rows;
+    std::vector<UpicArray::PointE> points;
+};
+Moved transformed(const UpicArray& upic, const Affine& map, geometry::PointLoop loop,
+                  geometry::ShortMath& math);
+void store(UpicArray& upic, const Moved& moved);
 
 // The rows in use: the pivot and the hinges (2..HU+1), then the flesh (HA+2..NU).
 std::vector<int> rows_in_use(const UpicArray& upic);

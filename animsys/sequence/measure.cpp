@@ -3,13 +3,12 @@
 
 #include "animsys/core/core_charges.h"
 #include "animsys/core/routines.h"
+#include "animsys/picture/short_math.h"
 #include "animsys/picture/spic_ops.h"
 #include "animsys/picture/upic_ops.h"
 #include "animsys/sequence/sequence_frames.h"
 #include "emulator/core/error.h"
 
-#include <array>
-#include <cmath>
 #include <map>
 #include <string>
 
@@ -17,19 +16,29 @@ namespace anim {
 
 namespace {
 
-// An angle brought into (-180, 180] by a FORTRAN routine: the difference formed (SE), tested
-// against 180 and -180 (2 CE, 2 BC not taken, the usual case needing no turn).
-constexpr std::array<emu::OpCount, 3> normalise_profile{
-    {{emu::Op::SE, 1}, {emu::Op::CE, 2}, {emu::Op::BC_not_taken, 2}}};
+using emu::Operand;
+using emu::Real4;
 
-double normalised(double degrees) {
-    while (degrees > 180.0) {
-        degrees -= 360.0;
+const Real4 half_turn = Real4::constant(180.0);
+const Real4 minus_half_turn = Real4::constant(-180.0);
+const Real4 turn = Real4::constant(360.0);
+
+// A - B brought into (-180, 180], as a FORTRAN statement function compiled: LE F0,A ; SE F0,B ;
+// then CE F0,=E'180' ; BC (and SE F0,=E'360' when above) ; CE F0,=E'-180' ; BC (and AE 360
+// when not above); STE. Each branch is charged taken or not as it goes.
+Real4 difference(emu::Supervisor& supervisor, emu::Fpu& fpu, Real4 a, Real4 b) {
+    Real4 d = fpu.subtract(fpu.load(a), b, Operand::storage);
+    while (fpu.compare(d, half_turn, Operand::storage) == emu::HfpCompare::high) {
+        supervisor.charge(emu::Op::BC_taken);
+        d = fpu.subtract(d, turn, Operand::storage);
     }
-    while (degrees <= -180.0) {
-        degrees += 360.0;
+    supervisor.charge(emu::Op::BC_not_taken);
+    while (fpu.compare(d, minus_half_turn, Operand::storage) != emu::HfpCompare::high) {
+        supervisor.charge(emu::Op::BC_taken);
+        d = fpu.add(d, turn, Operand::storage);
     }
-    return degrees;
+    supervisor.charge(emu::Op::BC_not_taken);
+    return fpu.store(d);
 }
 
 } // namespace
@@ -46,16 +55,20 @@ AngleTable measure_angle_table(ArrayArea& area, Libraries& libraries, std::strin
             columns.push_back(k);
         }
     }
+    geometry::ShortMath math(supervisor);
+    emu::Fpu& fpu = math.fpu();
     std::vector<SpicNode> nodes;
-    std::map<int, double> rest;
+    std::map<int, Real4> rest;
     for (const SpicNode& n : base.nodes()) {
         if (n.kind == SpicRowKind::upic) {
             nodes.push_back(n);
-            rest[n.row] = upic_ops::skeleton_angle(spic_ops::node_upic(area, base, n.row));
+            rest[n.row] =
+                geometry::given(upic_ops::skeleton_angle(spic_ops::node_upic(area, base, n.row)),
+                                "a skeleton angle");
         }
     }
-    const UpicPoint p0 =
-        spic_ops::node_upic(area, base, SpicArray::principal_row).point(UpicArray::pivot_row);
+    const UpicArray::PointE p0 =
+        spic_ops::node_upic(area, base, SpicArray::principal_row).point_e(UpicArray::pivot_row);
     auto is_free = [&](const std::string& b) {
         if (!states) {
             return false;
@@ -71,12 +84,12 @@ AngleTable measure_angle_table(ArrayArea& area, Libraries& libraries, std::strin
         }
         const int xrow = table.add_row("XAXIS");
         const int yrow = table.add_row("YAXIS");
-        double px = p0.x;
-        double py = p0.y;
+        Real4 px = p0.x;
+        Real4 py = p0.y;
         for (std::size_t c = 0; c < columns.size(); ++c) {
             const int key = table.add_key_frame();
             SequenceFrame f = seq.frame(columns[c], "ZQMEAS");
-            std::map<int, double> phi;
+            std::map<int, Real4> phi;
             for (const SpicNode& n : nodes) {
                 const PicturePart* part = nullptr;
                 for (const PicturePart& p : f.picture.parts) {
@@ -88,7 +101,6 @@ AngleTable measure_angle_table(ArrayArea& area, Libraries& libraries, std::strin
                     part == nullptr
                         ? f.picture.parts.size()
                         : static_cast<std::uint64_t>(part - f.picture.parts.data()) + 1);
-                supervisor.charge(normalise_profile);
                 if (!part) {
                     free_picture(area, f.picture);
                     throw emu::InputError("MEASURE " + std::string(sequence) + ", FRAME " +
@@ -96,20 +108,24 @@ AngleTable measure_angle_table(ArrayArea& area, Libraries& libraries, std::strin
                                           " OF SPIC " + base.name() + " IS NOT IN THE FRAME");
                 }
                 const UpicArray u(area, part->handle);
-                phi[n.row] = normalised(upic_ops::skeleton_angle(u) - rest[n.row]);
-                double own = phi[n.row];
+                const Real4 angle =
+                    geometry::given(upic_ops::skeleton_angle(u), "a skeleton angle");
+                phi[n.row] = difference(supervisor, fpu, angle, rest[n.row]);
+                Real4 own = phi[n.row];
                 if (n.row != SpicArray::principal_row) {
                     const int owner = spic_ops::hinge_owner(base, n.row);
                     if (!is_free(base.node(owner).name)) {
-                        supervisor.charge(normalise_profile);
-                        own = normalised(phi[n.row] - phi[owner]);
+                        own = difference(supervisor, fpu, phi[n.row], phi[owner]);
                     }
                 }
-                table.set_value(table.find(n.name), key, own);
+                table.set_value_e(table.find(n.name), key, own);
                 if (n.row == SpicArray::principal_row) {
-                    const UpicPoint p = u.point(UpicArray::pivot_row);
-                    table.set_value(xrow, key, p.x - px);
-                    table.set_value(yrow, key, p.y - py);
+                    // The pivot's move since the last column: LE ; SE ; STE for X and Y.
+                    const UpicArray::PointE p = u.point_e(UpicArray::pivot_row);
+                    table.set_value_e(xrow, key,
+                                      fpu.store(fpu.subtract(fpu.load(p.x), px, Operand::storage)));
+                    table.set_value_e(yrow, key,
+                                      fpu.store(fpu.subtract(fpu.load(p.y), py, Operand::storage)));
                     px = p.x;
                     py = p.y;
                 }

@@ -2,7 +2,9 @@
 // section C; R-A1, fig 3.11): for each frame, each UPIC node's skeleton angle (upic_ops.h
 // skeleton_angle) relative to its direction in the base SPIC as stored, one key-frame column per
 // frame measured; the principal node's pivot gives the XAXIS and YAXIS rows (the change since
-// the previous column). The table then serves any similarly structured figure (R-Q6).
+// the previous column). The table then serves any similarly structured figure (R-Q6). The
+// differences are REAL*4 arithmetic on the emulated unit, stored as it leaves them: truncated
+// (ERRATA 1; only card and typed input is rounded).
 #pragma once
 
 #include "animsys/core/angle_table.h"

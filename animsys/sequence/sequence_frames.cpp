@@ -508,7 +508,7 @@ void State::drop_kept(std::size_t n, int source) {
     }
 }
 
-Built State::inbetween(const Built& from, const Built& to, double t, const std::string& name,
+Built State::inbetween(const Built& from, const Built& to, emu::Real4 t, const std::string& name,
                        std::uint16_t frame) {
     // The thesis's way (R-A5): every point on the line between the two completed pictures, as
     // inbetween_points makes it (same structure required; checked there on a probe of 0).
@@ -548,7 +548,7 @@ Built State::between(std::size_t n, const Make& make, int a, int b, int r, int o
     const Built* ka = kept(n, a);
     const Built* kb = kept(n, b);
     if (ka != nullptr && kb != nullptr && !ka->own_tree && !kb->own_tree) {
-        Built made = inbetween(*ka, *kb, inbetween_fraction(r, of), name, frame);
+        Built made = inbetween(*ka, *kb, inbetween_fraction(area.supervisor(), r, of), name, frame);
         made.ignored = ka->ignored;
         made.how = how;
         return made;
@@ -559,7 +559,7 @@ Built State::between(std::size_t n, const Make& make, int a, int b, int r, int o
     Built fb;
     try {
         fb = make(b, temp_name(), std::uint16_t{1});
-        Built made = inbetween(fa, fb, inbetween_fraction(r, of), name, frame);
+        Built made = inbetween(fa, fb, inbetween_fraction(area.supervisor(), r, of), name, frame);
         hand_tree(fa, made);
         made.ignored = fa.ignored;
         made.how = how;
@@ -625,8 +625,9 @@ Built State::keyed(std::size_t n, int k, int interpolation, const std::string& n
     // The other way of R-A5: the angle columns interpolated, the picture computed again.
     const SpicArray spic(area, *node.spic);
     const AngleTable table(area, *node.table);
-    const PoseValues v = interpolate(column_values(area, table, p.a),
-                                     column_values(area, table, p.b), inbetween_fraction(p.r, p.n));
+    const PoseValues v = interpolate(area.supervisor(), column_values(area, table, p.a),
+                                     column_values(area, table, p.b),
+                                     inbetween_fraction(area.supervisor(), p.r, p.n));
     FrameResult r = compute_pose(area, spic, table, v, name, frame,
                                  "columns " + std::to_string(p.a) + "-" + std::to_string(p.b));
     return Built{.picture = std::move(r.picture),

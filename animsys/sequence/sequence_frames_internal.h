@@ -123,7 +123,7 @@ struct State {
     Built frame_set_frame(const Node& node, int i, const std::string& name, std::uint16_t frame);
     Built upic_picture(const UpicArray& upic, const std::string& name, std::uint16_t frame);
     Built spic_picture(const SpicArray& spic, const std::string& name, std::uint16_t frame);
-    Built inbetween(const Built& from, const Built& to, double t, const std::string& name,
+    Built inbetween(const Built& from, const Built& to, emu::Real4 t, const std::string& name,
                     std::uint16_t frame);
     void release(Built& b);
     // Steps the kinds make frames with. `make` makes source picture i of node n.

@@ -9,6 +9,7 @@
 // and copies of the added ones, translated so that each added pivot lies on its hinge. What each
 // code grafts where is its descriptor's (sequence_kinds_structural.cpp).
 #include "animsys/core/core_charges.h"
+#include "animsys/picture/short_math.h"
 #include "animsys/picture/spic_ops.h"
 #include "animsys/picture/upic_ops.h"
 #include "animsys/sequence/sequence_frames_internal.h"
@@ -279,12 +280,16 @@ void FrameEdit::place(const Built& out, int row) const {
                               " IS NOT A HINGE OF " + op->b + " (ROWS 2-" +
                               std::to_string(o.hinges_used() + 1) + ")");
     }
-    const UpicPoint h = o.point(v.hinge);
-    const UpicPoint p = UpicArray(m_area, vp->handle).point(UpicArray::pivot_row);
+    const UpicArray::PointE h = o.point_e(v.hinge);
+    const UpicArray::PointE p = UpicArray(m_area, vp->handle).point_e(UpicArray::pivot_row);
+    // DX = HX - PX, DY = HY - PY, then the branch moved by them.
+    geometry::ShortMath math(m_area.supervisor());
+    const emu::Real4 dx = math.difference(h.x, p.x);
+    const emu::Real4 dy = math.difference(h.y, p.y);
     for (const int r : spic_ops::branch_rows(n, row)) {
         if (const PicturePart* q = part_of(out.picture, n.node(r).name)) {
             UpicArray u(m_area, q->handle);
-            upic_ops::translate(u, h.x - p.x, h.y - p.y);
+            upic_ops::translate(u, dx, dy);
         }
     }
 }

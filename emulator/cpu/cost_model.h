@@ -264,15 +264,30 @@ private:
     std::array<Ticks, op_count> m_ns{};
 };
 
+// Whatever instructions are charged to: an account alone, or a supervisor that also lets
+// emulated time run on by what is charged. The floating-point unit (emulator/hfp) charges
+// through this, so the same arithmetic runs in a unit test on a bare account and in a job.
+class CpuCharger {
+public:
+    virtual Ticks charge(Op op, std::uint64_t count = 1) = 0;
+    virtual const Model44CostModel& model() const = 0;
+
+protected:
+    CpuCharger() = default;
+    CpuCharger(const CpuCharger&) = default;
+    CpuCharger& operator=(const CpuCharger&) = default;
+    ~CpuCharger() = default;
+};
+
 // Accumulates charged instructions: per-op counts and total emulated CPU time.
 // charge() is an array index, one multiply and two checked adds. Overflow of a count or of
 // the total throws std::overflow_error naming the op, and leaves the account unchanged.
-class CpuAccount {
+class CpuAccount final : public CpuCharger {
 public:
     explicit CpuAccount(const Model44CostModel& model) : m_model(model) {}
 
     // Charges count executions of op; returns the nanoseconds charged.
-    Ticks charge(Op op, std::uint64_t count = 1);
+    Ticks charge(Op op, std::uint64_t count = 1) override;
 
     // Charges a whole routine profile (all or nothing); returns the nanoseconds charged.
     Ticks charge(std::span<const OpCount> profile);
@@ -281,7 +296,7 @@ public:
     std::uint64_t count(Op op) const;
     std::uint64_t instructions() const noexcept { return m_instructions; }
 
-    const Model44CostModel& model() const noexcept { return m_model; }
+    const Model44CostModel& model() const noexcept override { return m_model; }
 
     // Later charges use the new model (e.g. after the precision switch is turned); counts and
     // the total so far are kept.

@@ -7,7 +7,7 @@
 // emulated core as it is. Values have no arithmetic operators: every operation is a call on an
 // Fpu, which charges the instruction it stands for, so no arithmetic runs free.
 //
-//   emu::Fpu fpu(account);                       // account: an emu::CpuAccount
+//   emu::Fpu fpu(account);                       // account: an emu::CpuCharger
 //   emu::Real4 c = fpu.add(fpu.multiply(a, b), d); // MER + AER charged: c = a*b + d
 //
 // The RR form is the default; pass Operand::storage when the second operand comes from core
@@ -116,10 +116,10 @@ private:
 
 class Fpu {
 public:
-    explicit Fpu(CpuAccount& account, HfpHalveRule halve_rule = HfpHalveRule::shift_only_1964)
+    explicit Fpu(CpuCharger& account, HfpHalveRule halve_rule = HfpHalveRule::shift_only_1964)
         : m_account(account), m_halve_rule(halve_rule) {}
 
-    CpuAccount& account() noexcept { return m_account; }
+    CpuCharger& account() noexcept { return m_account; }
     HfpHalveRule halve_rule() const noexcept { return m_halve_rule; }
 
     // ---- short instructions (the result is what the register's left word holds)
@@ -186,7 +186,7 @@ private:
                 std::uint64_t second);
     std::uint64_t narrow(std::uint64_t bits) const; // the Model 44 precision switch
 
-    CpuAccount& m_account;
+    CpuCharger& m_account;
     HfpHalveRule m_halve_rule;
     FpuStatus m_last;
     std::array<std::uint64_t, 6> m_counts{};

@@ -78,7 +78,7 @@ struct SupervisorCounters {
     std::array<Ticks, 3> channel_busy_ns{};
 };
 
-class Supervisor : public EventSink {
+class Supervisor final : public EventSink, public CpuCharger {
 public:
     Supervisor(CoreStorage& storage, EventLoop& loop, std::vector<Channel*> channels,
                const Model44CostModel& cost_model, SupervisorConfig config);
@@ -94,7 +94,8 @@ public:
     const SupervisorConfig& config() const { return m_config; }
 
     // CPU work: charges the cost model and lets emulated time (and the devices) run on by it.
-    Ticks charge(Op op, std::uint64_t count = 1);
+    Ticks charge(Op op, std::uint64_t count = 1) override;
+    const Model44CostModel& model() const override { return m_cpu.model(); }
     Ticks charge(std::span<const OpCount> profile);
 
     // A work area inside the resident region (buffers, CCW lists). The resident program's work

@@ -65,12 +65,12 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
         emu::Ticks regeneration_ns;
     };
     const std::vector<Shown> shown{
-        {"RUN", 1, 39'810'860, 350, 414'500, 1'077'246},
-        {"RUN", 8, 100'466'540, 350, 414'500, 1'106'565},
-        {"RUN", 15, 107'946'530, 350, 414'500, 1'086'933},
-        {"WOMRUN", 1, 40'696'130, 380, 444'500, 1'191'801},
-        {"WOMRUN", 8, 102'368'010, 380, 444'500, 1'222'034},
-        {"WOMRUN", 15, 109'848'000, 382, 446'500, 1'202'401},
+        {"RUN", 1, 40'110'640, 350, 414'500, 1'077'246},
+        {"RUN", 8, 101'248'000, 350, 414'500, 1'106'565},
+        {"RUN", 15, 108'626'310, 350, 414'500, 1'086'933},
+        {"WOMRUN", 1, 40'995'910, 380, 444'500, 1'191'801},
+        {"WOMRUN", 8, 103'149'470, 380, 444'500, 1'222'034},
+        {"WOMRUN", 15, 110'527'780, 382, 446'500, 1'202'401},
     };
     ASSERT_EQ(r.frames.size(), shown.size());
     for (std::size_t i = 0; i < shown.size(); ++i) {
@@ -129,9 +129,9 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
         "MAP      -        X'0D658'   4240 BYTES       1 ENTRIES   1 LOADS     51.314 MS",
         "SEQ      -        X'0A000'  16080 BYTES    1501 ENTRIES   1 LOADS     99.939 MS",
         "PLAY     SEQ      X'0DED0'   6960 BYTES      19 ENTRIES   1 LOADS     25.000 MS",
-        "FILM     SEQ      X'0DED0'   5040 BYTES       8 ENTRIES   1 LOADS     85.866 MS",
+        "FILM     SEQ      X'0DED0'   5040 BYTES       8 ENTRIES   1 LOADS     83.693 MS",
         "MEASURE  SEQ      X'0DED0'   4480 BYTES       0 ENTRIES   0 LOADS      0.000 MS",
-        "REPORT   -        X'0A000'   2600 BYTES       1 ENTRIES   1 LOADS     53.073 MS"};
+        "REPORT   -        X'0A000'   2600 BYTES       1 ENTRIES   1 LOADS     51.312 MS"};
     EXPECT_EQ(r.segments, segments);
     // The report on the 1403: the frame table and the core map.
     const std::string paper = job.t.paper.str();

@@ -299,7 +299,7 @@ TEST(PictureFrame, RA1RA4SixteenLimbManPosedByRuna) {
     expect_point(t.area, f, "TRUNK", 2, waist.x, waist.y);
     const FrameResult f1 = compute_frame(t.area, *man.spic, *man.runa, 1, "RUN");
     expect_point(t.area, f1, "TRUNK", 2, waist.x, waist.y + 0.15);
-    EXPECT_EQ(f.cpu_ns, 29'337'230U + 82U * t.linkage_ns());
+    EXPECT_EQ(f.cpu_ns, 29'738'690U + 82U * t.linkage_ns());
 }
 
 // ---- emulated CPU time ----
@@ -337,7 +337,7 @@ TEST(PictureFrame, CpuTimePerFrameIsPositiveAndProportionalToPoints) {
     const emu::Ticks t40 = frame_time(40);
     const emu::Ticks t60 = frame_time(60);
     // The loops, and the seven calls the frame's routines make (each a linkage).
-    EXPECT_EQ(t20, 2'915'210U + 7U * test::default_linkage_ns());
+    EXPECT_EQ(t20, 2'659'370U + 7U * test::default_linkage_ns());
     EXPECT_EQ(t40 - t20, 1'964'700U);
     EXPECT_EQ(t40 - t20, t60 - t40);
     Area t;
@@ -345,6 +345,10 @@ TEST(PictureFrame, CpuTimePerFrameIsPositiveAndProportionalToPoints) {
     std::vector<emu::OpCount> loop =
         geometry::point_loop_profile(geometry::PointLoop::transform_in_place, 10, 10);
     emu::Ticks per20 = model.cost_of(loop);
+    // The loop's floating-point instructions, executed on the unit for each of the 20 rows:
+    // exactly the listing of geometry_cost.cpp.
+    per20 +=
+        20 * model.cost_of(geometry::point_fp_profile(geometry::PointLoop::transform_in_place));
     // The LM of the loop's set-up is charged once whatever the count.
     per20 -= model.time_of(emu::Op::LM);
     // The copy moves 200 more bytes (50 fullwords: L, ST, LA, BCT); the allocation clears 200.

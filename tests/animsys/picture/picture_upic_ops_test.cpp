@@ -16,6 +16,10 @@ namespace {
 using test::Area;
 using test::Bytes;
 
+bool has(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
 // A square outline: pivot (0, 0), one attachment hinge (2, 0), four flesh points.
 UpicArray square(ArrayArea& area) {
     UpicArray u = UpicArray::create(area, "BOX", "SQUARE", 4, 2);
@@ -106,7 +110,9 @@ TEST(PictureUpicOps, RU3SkeletonIsPivotToEachAttachmentHinge) {
     EXPECT_THROW(upic_ops::skeleton_reference(hand), ArrayError);
     hand.add_point({.x = 0.0, .y = -1.0, .intensity = 0});
     EXPECT_EQ(upic_ops::skeleton(hand), (std::vector<std::pair<int, int>>{{2, 3}}));
-    EXPECT_DOUBLE_EQ(upic_ops::skeleton_angle(hand), -90.0);
+    // ATAN2(-1, 0) is the library's short -pi/2, X'C11921FB', and times 180/pi (X'42394BB8')
+    // truncated it is -89.99997 (X'C259FFFE'), not -90: what a 360 FORTRAN program measured.
+    EXPECT_EQ(upic_ops::skeleton_angle(hand), emu::Real4::from_bits(0xC259'FFFE).to_double());
 }
 
 // R-U6: a rotation about (1, 0) translates the centre to the origin, rotates, translates back:
@@ -126,16 +132,20 @@ TEST(PictureUpicOps, RU6RotationAboutACentre) {
     EXPECT_NE(t.area.flags(u.handle()) & flag_modified, 0);
 }
 
-// Layouts.md section 0: a computed coordinate is truncated. 0 + 0.1 stores
-// X'40199999'; the same typed in (move_point) is rounded, X'4019999A'.
+// ERRATA 1 (layouts.md section 0): input is rounded, results of arithmetic truncate. The 0.1 of
+// a translation is card input, X'4019999A'; 0 + it is exact, but 1 + it is X'41119999' (the
+// sum's seventh digit, A, is dropped; rounded it would be X'4111999A'). A typed 0.3 (move_point)
+// is stored rounded, X'404CCCCD' (truncated it would be X'404CCCCC').
 TEST(PictureUpicOps, RU5TranslationTruncatesTypedInputRounds) {
     Area t;
     UpicArray u = square(t.area);
     const std::uint32_t pivot = t.area.address(u.handle()) + 10;
+    const std::uint32_t row4 = t.area.address(u.handle()) + 30; // (1, 1)
     upic_ops::translate(u, 0.1, 0.1);
-    EXPECT_EQ(t.bytes(pivot, 8), (Bytes{0x40, 0x19, 0x99, 0x99, 0x40, 0x19, 0x99, 0x99}));
-    upic_ops::move_point(u, 2, 0.1, 0.1);
     EXPECT_EQ(t.bytes(pivot, 8), (Bytes{0x40, 0x19, 0x99, 0x9A, 0x40, 0x19, 0x99, 0x9A}));
+    EXPECT_EQ(t.bytes(row4, 8), (Bytes{0x41, 0x11, 0x99, 0x99, 0x41, 0x11, 0x99, 0x99}));
+    upic_ops::move_point(u, 2, 0.3, 0.3);
+    EXPECT_EQ(t.bytes(pivot, 8), (Bytes{0x40, 0x4C, 0xCC, 0xCD, 0x40, 0x4C, 0xCC, 0xCD}));
     EXPECT_NEAR(u.point(4).x, 1.1, 1e-6);
 }
 
@@ -158,7 +168,18 @@ TEST(PictureUpicOps, RU6OverflowIsRefusedAndCoreUnchanged) {
     Area t;
     UpicArray u = square(t.area);
     const Bytes before = t.snapshot();
+    // A factor with no short image is refused as input.
     EXPECT_THROW(upic_ops::scale(u, 1e76, 0.0, 0.0), ArrayError);
+    // A short factor whose products overflow: the exponent overflow of the ME on row 3, the
+    // hinge (2, 0), refused naming the row; nothing stored.
+    try {
+        upic_ops::scale(u, 5e75, 0.0, 0.0);
+        FAIL() << "an exponent overflow was stored";
+    } catch (const ArrayError& e) {
+        EXPECT_TRUE(has(e.what(), "UPIC BOX.SQUARE: row 3: the new X or Y is beyond short"))
+            << e.what();
+        EXPECT_TRUE(has(e.what(), "exponent overflow")) << e.what();
+    }
     EXPECT_EQ(t.snapshot(), before);
 }
 

@@ -153,16 +153,17 @@ TEST_F(SequenceFramesTest, RQ1RQ3SpstRunHas21FramesAndItsKeyFramesAreComputeFram
                               2 * (ns(emu::Op::L) + ns(emu::Op::LH) + ns(emu::Op::ST) +
                                    ns(emu::Op::STH) + ns(emu::Op::CLI) + ns(emu::Op::BC_not_taken));
     EXPECT_EQ(decode, 36'250);
-    const std::array<emu::Ticks, 6> key_cpu_ns{39'574'610 + decode, 45'789'170 + decode,
-                                               53'049'480 + decode, 53'156'040 + decode,
-                                               53'162'600 + decode, 53'069'160 + decode};
+    const std::array<emu::Ticks, 6> key_cpu_ns{39'874'390 + decode, 46'127'930 + decode,
+                                               53'450'940 + decode, 53'455'820 + decode,
+                                               53'501'360 + decode, 53'470'620 + decode};
     for (int key = 1; key <= 6; ++key) {
         const SequenceFrame f = run.frame(1 + 4 * (key - 1), "F");
         EXPECT_EQ(f.how.rfind("KEY FRAME " + std::to_string(key), 0), 0U) << f.how;
         EXPECT_EQ(f.picture.parts.size(), 16U);
         const FrameResult r = compute_frame(area, man, table, key, "G");
         const PointDistance d = max_point_distance(area, f.picture, r.picture);
-        EXPECT_LT(d.distance, hfp) << "key " << key;
+        // The same REAL*4 statements on the same values: the same images, bit for bit.
+        EXPECT_EQ(d.distance, 0.0) << "key " << key;
         EXPECT_EQ(f.cpu_ns, key_cpu_ns[key - 1]) << "key " << key;
         free_picture(area, r.picture);
         free_picture(area, f.picture);
