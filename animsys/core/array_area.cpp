@@ -9,6 +9,7 @@
 #include "emulator/text/ebcdic.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <sstream>
 
@@ -18,6 +19,28 @@ namespace {
 
 constexpr std::uint32_t round8(std::uint32_t n) {
     return (n + 7U) & ~7U;
+}
+
+// A step of the block chain (reconstructed): L LEN, CLI KIND, BC not taken, AR to the next.
+constexpr std::array chain_step_profile{emu::OpCount{emu::Op::L, 1}, emu::OpCount{emu::Op::CLI, 1},
+                                        emu::OpCount{emu::Op::BC_not_taken, 1},
+                                        emu::OpCount{emu::Op::AR, 1}};
+// A free block's length compared with the need: C, BC not taken.
+constexpr std::array chain_fit_profile{emu::OpCount{emu::Op::C, 1},
+                                       emu::OpCount{emu::Op::BC_not_taken, 1}};
+
+// Mixes, each times its count, as one profile.
+std::vector<emu::OpCount>
+scaled(std::initializer_list<std::pair<std::span<const emu::OpCount>, std::uint64_t>> parts) {
+    std::vector<emu::OpCount> profile;
+    for (const auto& [mix, times] : parts) {
+        for (const emu::OpCount& c : mix) {
+            if (times != 0) {
+                profile.push_back({c.op, c.count * times});
+            }
+        }
+    }
+    return profile;
 }
 
 constexpr std::uint8_t blank = 0x40;
@@ -223,6 +246,73 @@ std::uint32_t ArrayArea::resolve(ArrayHandle handle) const {
     return block;
 }
 
+// The search for a name already in core: the whole chain (the usual case, none found; a found
+// one is refused). A block of the kind asked for is compared field by field, FRAME (LH, CH,
+// BC), then A and B each as a fullword (L, C, BC) and a halfword (LH, CH, BC), up to the first
+// that differs (its BC taken, to the next block).
+void ArrayArea::charge_name_search(const Key& key) {
+    const std::uint32_t end = m_origin + m_length;
+    std::uint64_t blocks = 0;
+    std::uint64_t word_tests = 0; // L, C, BC
+    std::uint64_t half_tests = 0; // LH, CH, BC
+    std::uint64_t exits = 0;      // a BC taken out of the comparison
+    for (std::uint32_t block = m_origin; block < end; block += m_storage.load_u32(block)) {
+        ++blocks;
+        if (m_storage.load_u8(block + 4) != static_cast<std::uint8_t>(key.kind)) {
+            continue;
+        }
+        ++half_tests; // FRAME
+        if (m_storage.load_u16(block + 20) != key.frame) {
+            ++exits;
+            continue;
+        }
+        const auto field_equal = [&](std::uint32_t at, const auto& want, std::size_t from,
+                                     std::size_t n) {
+            const auto got = m_storage.view(at + static_cast<std::uint32_t>(from), n);
+            return std::equal(got.begin(), got.end(), want.begin() + static_cast<long>(from));
+        };
+        const std::array<std::pair<std::uint32_t, const std::array<std::uint8_t, 6>*>, 2> names{
+            {{block + 8, &key.a}, {block + 14, &key.b}}};
+        bool differs = false;
+        for (const auto& [at, want] : names) {
+            ++word_tests;
+            if (!field_equal(at, *want, 0, 4)) {
+                differs = true;
+                break;
+            }
+            ++half_tests;
+            if (!field_equal(at, *want, 4, 2)) {
+                differs = true;
+                break;
+            }
+        }
+        exits += differs ? 1 : 0;
+    }
+    const std::uint64_t tests = word_tests + half_tests;
+    m_supervisor.charge(scaled({{chain_step_profile, blocks}}));
+    m_supervisor.charge(std::vector<emu::OpCount>{{emu::Op::L, word_tests},
+                                                  {emu::Op::C, word_tests},
+                                                  {emu::Op::LH, half_tests},
+                                                  {emu::Op::CH, half_tests},
+                                                  {emu::Op::BC_taken, exits},
+                                                  {emu::Op::BC_not_taken, tests - exits}});
+}
+
+// First fit's walk up to `found` (0: the whole chain), each free block's length compared.
+void ArrayArea::charge_first_fit(std::uint32_t found) {
+    const std::uint32_t end = m_origin + m_length;
+    std::uint64_t blocks = 0;
+    std::uint64_t free_blocks = 0;
+    for (std::uint32_t block = m_origin; block < end; block += m_storage.load_u32(block)) {
+        ++blocks;
+        free_blocks += m_storage.load_u8(block + 4) == 0 ? 1 : 0;
+        if (block == found) {
+            break;
+        }
+    }
+    m_supervisor.charge(scaled({{chain_step_profile, blocks}, {chain_fit_profile, free_blocks}}));
+}
+
 std::uint32_t ArrayArea::first_fit(std::uint32_t block_bytes) const {
     const std::uint32_t end = m_origin + m_length;
     for (std::uint32_t block = m_origin; block < end; block += m_storage.load_u32(block)) {
@@ -246,6 +336,16 @@ std::uint32_t ArrayArea::take(std::uint32_t block, std::uint32_t block_bytes) {
 ArrayHandle ArrayArea::allocate(ArrayKind kind, const ArrayName& name, std::uint32_t bytes,
                                 std::uint16_t width) {
     const Entry called(*this, Group::arrays);
+    return place(kind, name, bytes, width, true);
+}
+
+ArrayHandle ArrayArea::allocate_work(const ArrayName& name, std::uint32_t bytes) {
+    const Entry called(*this, Group::arrays);
+    return place(ArrayKind::work_area, name, bytes, 4, false);
+}
+
+ArrayHandle ArrayArea::place(ArrayKind kind, const ArrayName& name, std::uint32_t bytes,
+                             std::uint16_t width, bool clear) {
     if (kind == ArrayKind::free) {
         throw ArrayError("an array cannot be allocated as KIND free");
     }
@@ -255,6 +355,7 @@ ArrayHandle ArrayArea::allocate(ArrayKind kind, const ArrayName& name, std::uint
             .b = c6_name(name.b, system),
             .frame = name.frame,
             .live = true};
+    charge_name_search(key);
     if (find_block(key) != 0) {
         throw ArrayError("array " + key_text(key) + " is already in core");
     }
@@ -263,16 +364,20 @@ ArrayHandle ArrayArea::allocate(ArrayKind kind, const ArrayName& name, std::uint
     }
     const std::uint32_t need = block_header_bytes + round8(bytes);
     std::uint32_t block = first_fit(need);
+    charge_first_fit(block);
     if (block == 0) {
         compact();
         block = first_fit(need);
+        charge_first_fit(block);
     }
     if (block == 0) {
         throw CoreFullError(key_text(key), bytes, usage().largest_free);
     }
     const std::uint32_t length = take(block, need);
     write_header(block, length, key, 0, width);
-    clear_bytes(block + block_header_bytes, length - block_header_bytes);
+    if (clear) {
+        clear_bytes(block + block_header_bytes, length - block_header_bytes);
+    }
     m_keys.push_back(key);
     update_core_map();
     return ArrayHandle{static_cast<std::uint32_t>(m_keys.size() - 1)};

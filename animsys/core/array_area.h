@@ -161,6 +161,10 @@ public:
     // continuation pointer (CP, offset 4 of a KIND X'02' or X'03' array) that pointed at the
     // array of a block they moved: the only core addresses kept inside arrays (section 13).
     void compact();
+    // A routine's work array (KIND X'0F'): like allocate, but its bytes are left as the block
+    // held them, since the routine stores every word before it reads it, so no clearing is
+    // done or charged.
+    ArrayHandle allocate_work(const ArrayName& name, std::uint32_t bytes);
     // A work-area block (KIND X'0F', named *WORK) that grow may use for its copy.
     ArrayHandle reserve_work_area(std::uint32_t bytes);
     // Where grow puts the old array when no work area in core is large enough (null: nowhere,
@@ -249,6 +253,10 @@ private:
     std::uint32_t work_area_for(std::uint32_t capacity) const;
     void fill_grown(std::uint32_t new_block, std::uint32_t source, std::uint32_t old_block,
                     const Key& key, std::span<const CopySegment> plan);
+    ArrayHandle place(ArrayKind kind, const ArrayName& name, std::uint32_t bytes,
+                      std::uint16_t width, bool clear);
+    void charge_name_search(const Key& key);
+    void charge_first_fit(std::uint32_t found);
     void clear_bytes(std::uint32_t address, std::uint32_t bytes);
     void update_core_map();
     BlockInfo info_at(std::uint32_t block) const;

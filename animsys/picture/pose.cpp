@@ -11,6 +11,7 @@
 #include "animsys/picture/spic_ops.h"
 #include "animsys/picture/upic_ops.h"
 
+#include <algorithm>
 #include <optional>
 
 namespace anim {
@@ -28,13 +29,84 @@ std::string table_text(ArrayArea& area, const AngleTable& table) {
 using emu::Operand;
 using emu::Real4;
 
-// One part to be made: the node, its stored UPIC, the new coordinates of its rows in use.
+// One part to be made: the node, its stored UPIC, its rows in use, and where the new
+// coordinates of the first are in the work array (the rest follow).
 struct Planned {
     int row = 0;
     std::string b;
     UpicArray source;
     std::vector<int> rows;
-    std::vector<UpicArray::PointE> points;
+    std::size_t first_point = 0;
+};
+
+// The pose's work array in the array area (KIND X'0F', named *POSE), where the statements
+// store what they compute, so that it takes core as a 1972 program's work arrays did: for
+// each SPIC row 9 E (a node's map A, B, C, D, U, V, E, F and its PHI), then X and Y of every
+// row in use of every part, in plan order. Made before the frame's arrays, freed after them.
+// The stores are the STEs the unit has already charged; the loads are the RX operands of the
+// statements that use them.
+class PoseWork {
+public:
+    static constexpr std::uint32_t node_bytes = 36;
+
+    PoseWork(ArrayArea& area, std::size_t rows, std::size_t points)
+        : m_area(area), m_handle(area.allocate_work(
+                            {.a = "*POSE", .b = "", .frame = 0},
+                            static_cast<std::uint32_t>(node_bytes * rows +
+                                                       8 * std::max<std::size_t>(points, 1)))),
+          m_points_at(static_cast<std::uint32_t>(node_bytes * rows)) {}
+    ~PoseWork() {
+        try {
+            m_area.free(m_handle);
+        } catch (...) {
+            // freeing a live block does not fail; nothing to add to an error in flight
+        }
+    }
+    PoseWork(const PoseWork&) = delete;
+    PoseWork& operator=(const PoseWork&) = delete;
+
+    void set_map(std::size_t row, const Affine& m) {
+        std::uint32_t at = node(row);
+        for (const Real4 v : {m.a, m.b, m.c, m.d, m.u, m.v, m.e, m.f}) {
+            put(at, v);
+            at += 4;
+        }
+    }
+    Affine map(std::size_t row) const {
+        const std::uint32_t at = node(row);
+        return {.a = get(at),
+                .b = get(at + 4),
+                .c = get(at + 8),
+                .d = get(at + 12),
+                .u = get(at + 16),
+                .v = get(at + 20),
+                .e = get(at + 24),
+                .f = get(at + 28)};
+    }
+    void set_phi(std::size_t row, Real4 v) { put(node(row) + 32, v); }
+    Real4 phi(std::size_t row) const { return get(node(row) + 32); }
+    void set_point(std::size_t k, UpicArray::PointE p) {
+        put(point(k), p.x);
+        put(point(k) + 4, p.y);
+    }
+    UpicArray::PointE point_at(std::size_t k) const { return {get(point(k)), get(point(k) + 4)}; }
+
+private:
+    // Addresses are taken afresh each time: an allocation may compact the area and move it.
+    std::uint32_t node(std::size_t row) const {
+        return m_area.address(m_handle) + node_bytes * static_cast<std::uint32_t>(row);
+    }
+    std::uint32_t point(std::size_t k) const {
+        return m_area.address(m_handle) + m_points_at + 8 * static_cast<std::uint32_t>(k);
+    }
+    void put(std::uint32_t address, Real4 v) { m_area.storage().store_u32(address, v.to_bits()); }
+    Real4 get(std::uint32_t address) const {
+        return Real4::from_bits(m_area.storage().load_u32(address));
+    }
+
+    ArrayArea& m_area;
+    ArrayHandle m_handle;
+    std::uint32_t m_points_at;
 };
 
 // What every phase of compute_pose reads: the SPIC, its nodes in pre-order, its last row, and
@@ -46,6 +118,7 @@ struct PoseContext {
     const std::string& spic_text;
     std::size_t last;
     geometry::ShortMath& math;
+    PoseWork* work = nullptr;
 };
 
 // An exponent overflow since `before` (a result beyond short floating point) refused, naming
@@ -134,16 +207,14 @@ RowValues table_row_values(const PoseContext& pose, const AngleTable& table,
 // statements) or QX = PX + DX, QY = PY + DY (LE, AE, STE each); PHI = PHI(F) + V (LE, AE, STE;
 // PHI(F) is 0 under free hinges); T = PHI + DTHETA (LE, AE, STE); SIN and COS of T;
 // A = D = S*C, C = S*SIN (LE, ME, STE each), B = -C (LCER, STE).
-std::vector<Affine> node_maps(const PoseContext& pose,
-                              const std::vector<std::optional<UpicArray>>& upic,
-                              const RowValues& values, const PoseValues& whole) {
+void node_maps(const PoseContext& pose, const std::vector<std::optional<UpicArray>>& upic,
+               const RowValues& values, const PoseValues& whole) {
     emu::Supervisor& sup = pose.area.supervisor();
     emu::Fpu& fpu = pose.math.fpu();
+    PoseWork& work = *pose.work;
     const auto statement = [&fpu](Real4 a, Real4 b) {
         return fpu.store(fpu.add(fpu.load(a), b, Operand::storage));
     };
-    std::vector<Real4> phi(pose.last + 1, geometry::short_zero);
-    std::vector<Affine> map(pose.last + 1);
     for (const SpicNode& n : pose.nodes) {
         sup.charge(geometry::node_profile());
         if (!upic_node(n.kind)) {
@@ -157,58 +228,70 @@ std::vector<Affine> node_maps(const PoseContext& pose,
             q = {statement(pivot.x, whole.dx), statement(pivot.y, whole.dy)};
         } else {
             const int owner = spic_ops::hinge_owner(pose.spic, n.row);
-            const UpicArray& father = *upic[static_cast<std::size_t>(owner)];
+            const auto father_row = static_cast<std::size_t>(owner);
+            const UpicArray& father = *upic[father_row];
             if (n.hinge < 2 || n.hinge > father.hinges_used() + 1) {
                 throw ArrayError(pose.spic_text + ", row " + std::to_string(n.row) + " (" + n.name +
                                  "), HFN: " + std::to_string(n.hinge) + " is not a hinge of UPIC " +
                                  pose.area.name(father.handle()) + " (rows 2-" +
                                  std::to_string(father.hinges_used() + 1) + ")");
             }
-            q = map[static_cast<std::size_t>(owner)].apply(fpu, father.point_e(n.hinge));
-            inherited = values.free_hinges[static_cast<std::size_t>(owner)]
-                            ? geometry::short_zero
-                            : phi[static_cast<std::size_t>(owner)];
+            q = work.map(father_row).apply(fpu, father.point_e(n.hinge));
+            inherited =
+                values.free_hinges[father_row] ? geometry::short_zero : work.phi(father_row);
         }
-        phi[n.row] = statement(inherited, values.own[n.row]);
-        const geometry::SinCos sc = pose.math.sin_cos_degrees(statement(phi[n.row], whole.dtheta));
+        const Real4 phi = statement(inherited, values.own[n.row]);
+        work.set_phi(n.row, phi);
+        const geometry::SinCos sc = pose.math.sin_cos_degrees(statement(phi, whole.dtheta));
         const Real4 s_cos =
             fpu.store(fpu.multiply(fpu.load(whole.scale), sc.cos, Operand::storage));
         const Real4 s_sin =
             fpu.store(fpu.multiply(fpu.load(whole.scale), sc.sin, Operand::storage));
-        map[n.row] = Affine{.a = s_cos,
-                            .b = fpu.store(fpu.negate(s_sin)),
-                            .c = s_sin,
-                            .d = s_cos,
-                            .u = pivot.x,
-                            .v = pivot.y,
-                            .e = q.x,
-                            .f = q.y};
+        work.set_map(n.row, Affine{.a = s_cos,
+                                   .b = fpu.store(fpu.negate(s_sin)),
+                                   .c = s_sin,
+                                   .d = s_cos,
+                                   .u = pivot.x,
+                                   .v = pivot.y,
+                                   .e = q.x,
+                                   .f = q.y});
         check_range(pose, overflows, n, "its map");
     }
-    return map;
 }
 
-// Every new coordinate, checked before anything is allocated: the general point statements
-// for each row in use, through the node's map.
-std::vector<Planned> plan_parts(const PoseContext& pose,
-                                const std::vector<std::optional<UpicArray>>& upic,
-                                const std::vector<Affine>& map, const std::string& column) {
-    emu::Fpu& fpu = pose.math.fpu();
+// Every part's rows in use, in plan order (the work array's points).
+std::vector<Planned> parts_of(const PoseContext& pose,
+                              const std::vector<std::optional<UpicArray>>& upic) {
     std::vector<Planned> plan;
+    std::size_t points = 0;
     for (const SpicNode& n : pose.nodes) {
         if (!upic_node(n.kind)) {
             continue;
         }
-        Planned part{.row = n.row, .b = n.name, .source = *upic[n.row], .rows = {}, .points = {}};
+        Planned part{
+            .row = n.row, .b = n.name, .source = *upic[n.row], .rows = {}, .first_point = points};
         part.rows = upic_ops::rows_in_use(part.source);
-        for (const int r : part.rows) {
-            const std::uint64_t overflows = pose.math.overflows();
-            part.points.push_back(map[n.row].apply(fpu, part.source.point_e(r)));
-            check_range(pose, overflows, n, column + ": UPIC row " + std::to_string(r));
-        }
+        points += part.rows.size();
         plan.push_back(std::move(part));
     }
     return plan;
+}
+
+// Every new coordinate, checked before anything is allocated: the general point statements
+// for each row in use, through the node's map, into the work array.
+void plan_parts(const PoseContext& pose, const std::vector<Planned>& plan,
+                const std::string& column) {
+    emu::Fpu& fpu = pose.math.fpu();
+    for (const Planned& part : plan) {
+        const Affine map = pose.work->map(static_cast<std::size_t>(part.row));
+        const SpicNode n = pose.spic.node(part.row);
+        for (std::size_t i = 0; i < part.rows.size(); ++i) {
+            const std::uint64_t overflows = pose.math.overflows();
+            pose.work->set_point(part.first_point + i,
+                                 map.apply(fpu, part.source.point_e(part.rows[i])));
+            check_range(pose, overflows, n, column + ": UPIC row " + std::to_string(part.rows[i]));
+        }
+    }
 }
 
 // All the arrays, or none; then their points written.
@@ -236,7 +319,7 @@ void make_arrays(const PoseContext& pose, const std::vector<Planned>& plan,
             geometry::upic_loop_profile(geometry::PointLoop::transform_in_place, out.rows_used(),
                                         out.hinges_allowed(), out.hinges_used()));
         for (std::size_t i = 0; i < plan[k].rows.size(); ++i) {
-            out.set_point_e(plan[k].rows[i], plan[k].points[i]);
+            out.set_point_e(plan[k].rows[i], pose.work->point_at(plan[k].first_point + i));
         }
         result.points += static_cast<int>(plan[k].rows.size());
     }
@@ -361,13 +444,16 @@ FrameResult compute_pose(ArrayArea& area, const SpicArray& spic, const AngleTabl
     }
     const std::vector<SpicNode> nodes = spic.nodes();
     geometry::ShortMath math(sup);
-    const PoseContext pose{area, spic, nodes, spic_text, static_cast<std::size_t>(spic.last_row()),
-                           math};
+    PoseContext pose{area, spic, nodes, spic_text, static_cast<std::size_t>(spic.last_row()), math};
     const std::vector<std::optional<UpicArray>> upic = node_upics(pose, frame_set, frame);
     FrameResult result;
     const RowValues own = table_row_values(pose, table, values, result.ignored);
-    const std::vector<Planned> plan =
-        plan_parts(pose, upic, node_maps(pose, upic, own, values), column);
+    const std::vector<Planned> plan = parts_of(pose, upic);
+    const std::size_t points = plan.empty() ? 0 : plan.back().first_point + plan.back().rows.size();
+    PoseWork work(area, pose.last + 1, points);
+    pose.work = &work;
+    node_maps(pose, upic, own, values);
+    plan_parts(pose, plan, column);
     make_arrays(pose, plan, frame_set, frame, result);
     result.cpu_ns = sup.cpu().total_ns() - before;
     return result;

@@ -403,7 +403,7 @@ TEST_F(DeckLoaderTest, RI6_TheJobReadsTheReaderAndPrintsTheListing) {
     EXPECT_EQ(job.load->items.size(), 36U);
     EXPECT_EQ(job.reading_ns, 21'004'306'500); // 349 cards at the 2540's 60 ms and a little
     // The filing starts later by the scan's CPU below, so the 2314 is at another angle.
-    EXPECT_EQ(job.load->filing_ns, 35'599'958'000);
+    EXPECT_EQ(job.load->filing_ns, 35'610'442'750);
     // With the index searches, row decoding and ANIM.XREF scans charged (docs/cost-model.md,
     // "Charged core access"): 64.1 ms more CPU, most of it overlapped with the 2314's rotation.
     // Then the deck's scan (docs/cost-model.md, "The rest of the animation system's work"):
@@ -416,7 +416,7 @@ TEST_F(DeckLoaderTest, RI6_TheJobReadsTheReaderAndPrintsTheListing) {
     }
     const emu::Ticks scan = t.machine->cost_model().cost_of(deck_scan_profile(cards));
     EXPECT_EQ(scan, 193'039'500);
-    EXPECT_EQ(job.cpu_ns, 260'836'500 + scan + 34'000);
+    EXPECT_EQ(job.cpu_ns, 275'351'750 + scan + 34'000);
     EXPECT_EQ(job.load->library_blocks_written, 36U); // a block for each item
     const std::string paper = t.paper.str();
     EXPECT_NE(paper.find("M44 LOAD JOB   DECK MANWOMAN"), std::string::npos);

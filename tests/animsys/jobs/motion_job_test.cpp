@@ -65,12 +65,12 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
         emu::Ticks regeneration_ns;
     };
     const std::vector<Shown> shown{
-        {"RUN", 1, 40'110'640, 350, 414'500, 1'077'246},
-        {"RUN", 8, 101'248'000, 350, 414'500, 1'106'565},
-        {"RUN", 15, 108'626'310, 350, 414'500, 1'086'933},
-        {"WOMRUN", 1, 40'995'910, 380, 444'500, 1'191'801},
-        {"WOMRUN", 8, 103'149'470, 380, 444'500, 1'222'034},
-        {"WOMRUN", 15, 110'527'780, 382, 446'500, 1'202'401},
+        {"RUN", 1, 62'171'890, 350, 414'500, 1'077'246},
+        {"RUN", 8, 153'758'000, 350, 414'500, 1'106'565},
+        {"RUN", 15, 163'751'060, 350, 414'500, 1'086'933},
+        {"WOMRUN", 1, 63'057'160, 380, 444'500, 1'191'801},
+        {"WOMRUN", 8, 155'659'470, 380, 444'500, 1'222'034},
+        {"WOMRUN", 15, 165'652'530, 382, 446'500, 1'202'401},
     };
     ASSERT_EQ(r.frames.size(), shown.size());
     for (std::size_t i = 0; i < shown.size(); ++i) {
@@ -124,14 +124,14 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
     // libraries were formatted, before the system pack held it; the others from the pack.
     // MEASURE is not called by this job.
     const std::vector<std::string> segments{
-        "ANIMROOT (ROOT)   X'00A50'  21600 BYTES    3760 ENTRIES   1 LOADS  16200.637 MS",
+        "ANIMROOT (ROOT)   X'00A50'  21600 BYTES    3810 ENTRIES   1 LOADS  16200.637 MS",
         "LOAD     -        X'0A000'  13912 BYTES       3 ENTRIES   1 LOADS     61.969 MS",
         "MAP      -        X'0D658'   4240 BYTES       1 ENTRIES   1 LOADS     51.314 MS",
         "SEQ      -        X'0A000'  16080 BYTES    1501 ENTRIES   1 LOADS     99.939 MS",
         "PLAY     SEQ      X'0DED0'   6960 BYTES      19 ENTRIES   1 LOADS     25.000 MS",
-        "FILM     SEQ      X'0DED0'   5040 BYTES       8 ENTRIES   1 LOADS     83.693 MS",
+        "FILM     SEQ      X'0DED0'   5040 BYTES       8 ENTRIES   1 LOADS     95.541 MS",
         "MEASURE  SEQ      X'0DED0'   4480 BYTES       0 ENTRIES   0 LOADS      0.000 MS",
-        "REPORT   -        X'0A000'   2600 BYTES       1 ENTRIES   1 LOADS     51.312 MS"};
+        "REPORT   -        X'0A000'   2600 BYTES       1 ENTRIES   1 LOADS     47.924 MS"};
     EXPECT_EQ(r.segments, segments);
     // The report on the 1403: the frame table and the core map.
     const std::string paper = job.t.paper.str();

@@ -77,7 +77,7 @@ TEST_F(WorkDatasetTest, RU4AGrowWithNoRoomInCoreGoesThroughANIMWORK) {
     EXPECT_EQ(work.blocks_written(), 18U);
     EXPECT_EQ(work.blocks_read(), 18U);
     // The channel programs' time for the 18 blocks out and back.
-    EXPECT_EQ(t.machine->loop().now() - before, 39'186'918'440);
+    EXPECT_EQ(t.machine->loop().now() - before, 39'186'869'190);
 }
 
 TEST_F(WorkDatasetTest, ASecondSpillRewritesTheBlocksInPlace) {

@@ -265,10 +265,11 @@ TEST(PictureFrame, RA1RA4SixteenLimbManPosedByRuna) {
     const Man man = build_man(t.area);
     const std::uint64_t calls_before = t.calls();
     const FrameResult f = compute_frame(t.area, *man.spic, *man.runa, 3, "RUN");
-    // compute_frame and the 82 calls made under it (the column's values, the pose, and per limb
-    // its allocation and the UPIC look-ups): each a linkage in the frame's figure.
+    // compute_frame and the 84 calls made under it (the column's values, the pose, the pose's
+    // work array made and freed, and per limb its allocation and the UPIC look-ups): each a
+    // linkage in the frame's figure.
     const std::uint64_t calls = t.calls() - calls_before;
-    EXPECT_EQ(calls, 83U);
+    EXPECT_EQ(calls, 85U);
     ASSERT_EQ(f.picture.parts.size(), 16U);
     EXPECT_TRUE(f.ignored.empty());
     for (const SpicNode& n : man.spic->nodes()) {
@@ -299,7 +300,7 @@ TEST(PictureFrame, RA1RA4SixteenLimbManPosedByRuna) {
     expect_point(t.area, f, "TRUNK", 2, waist.x, waist.y);
     const FrameResult f1 = compute_frame(t.area, *man.spic, *man.runa, 1, "RUN");
     expect_point(t.area, f1, "TRUNK", 2, waist.x, waist.y + 0.15);
-    EXPECT_EQ(f.cpu_ns, 29'738'690U + 82U * t.linkage_ns());
+    EXPECT_EQ(f.cpu_ns, 38'482'440U + 84U * t.linkage_ns());
 }
 
 // ---- emulated CPU time ----
@@ -323,9 +324,9 @@ emu::Ticks frame_time(int points) {
     // Besides the frame's own figure, its call from outside: the linkage and the entry.
     EXPECT_EQ(t.area.supervisor().cpu().total_ns() - before,
               f.cpu_ns + t.linkage_ns() + t.entry_ns());
-    // compute_frame and the seven calls made under it (the column, the pose, allocations,
-    // look-ups).
-    EXPECT_EQ(t.calls() - calls_before, 8U);
+    // compute_frame and the nine calls made under it (the column, the pose, the work array made
+    // and freed, allocations, look-ups).
+    EXPECT_EQ(t.calls() - calls_before, 10U);
     return f.cpu_ns;
 }
 
@@ -336,8 +337,8 @@ TEST(PictureFrame, CpuTimePerFrameIsPositiveAndProportionalToPoints) {
     const emu::Ticks t20 = frame_time(20);
     const emu::Ticks t40 = frame_time(40);
     const emu::Ticks t60 = frame_time(60);
-    // The loops, and the seven calls the frame's routines make (each a linkage).
-    EXPECT_EQ(t20, 2'659'370U + 7U * test::default_linkage_ns());
+    // The loops, and the nine calls the frame's routines make (each a linkage).
+    EXPECT_EQ(t20, 2'785'620U + 9U * test::default_linkage_ns());
     EXPECT_EQ(t40 - t20, 1'964'700U);
     EXPECT_EQ(t40 - t20, t60 - t40);
     Area t;

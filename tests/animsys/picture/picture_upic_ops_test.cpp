@@ -191,7 +191,7 @@ TEST(PictureUpicOps, RS7CopyHoldsRowsOneToNu) {
     const UpicArray c = UpicArray::copy(t.area, u, {.a = "BOX2", .b = "SQUARE", .frame = 3});
     // The copy, its call from outside (linkage and entry) and its call of allocate.
     EXPECT_EQ(t.area.supervisor().cpu().total_ns() - before,
-              237'250 + 2 * t.linkage_ns() + t.entry_ns());
+              267'750 + 2 * t.linkage_ns() + t.entry_ns());
     EXPECT_EQ(t.area.name(c.handle()), "BOX2.SQUARE(3)");
     EXPECT_EQ(c.rows_allowed(), c.rows_used());
     EXPECT_EQ(t.bytes(t.area.address(c.handle()) + 2, 68),

@@ -153,9 +153,9 @@ TEST_F(SequenceFramesTest, RQ1RQ3SpstRunHas21FramesAndItsKeyFramesAreComputeFram
                               2 * (ns(emu::Op::L) + ns(emu::Op::LH) + ns(emu::Op::ST) +
                                    ns(emu::Op::STH) + ns(emu::Op::CLI) + ns(emu::Op::BC_not_taken));
     EXPECT_EQ(decode, 36'250);
-    const std::array<emu::Ticks, 6> key_cpu_ns{39'874'390 + decode, 46'127'930 + decode,
-                                               53'450'940 + decode, 53'455'820 + decode,
-                                               53'501'360 + decode, 53'470'620 + decode};
+    const std::array<emu::Ticks, 6> key_cpu_ns{61'556'140 + decode, 76'191'430 + decode,
+                                               89'685'440 + decode, 87'031'320 + decode,
+                                               88'746'610 + decode, 89'705'120 + decode};
     for (int key = 1; key <= 6; ++key) {
         const SequenceFrame f = run.frame(1 + 4 * (key - 1), "F");
         EXPECT_EQ(f.how.rfind("KEY FRAME " + std::to_string(key), 0), 0U) << f.how;
