@@ -44,6 +44,7 @@ m44_library(m44_animsys SOURCES
   batch/deck_sequences_secondary.cpp
   batch/deck_loader.cpp
   batch/deck_loader_build.cpp
+  batch/deck_loader_charges.cpp
   batch/deck_loader_job.cpp
   jobs/printer_listing.cpp
   jobs/motion_job.cpp

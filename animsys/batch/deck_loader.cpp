@@ -3,14 +3,15 @@
 // each sequence code names; R-S7: a used item is DON'T MODIFY); phase 3, the items filed with
 // the index-specific bytes of section 11 and their references counted (R-S7, R-F4: one count for
 // each referring item). Phase 2 (core) is deck_loader_build.cpp; the 2540 and 1403 job is
-// deck_loader_job.cpp.
+// deck_loader_job.cpp. Every check is charged by the mix of deck_loader_charges.h it stands for.
 #include "animsys/batch/deck_loader.h"
 
-#include "animsys/core/routines.h"
-
+#include "animsys/batch/deck_loader_charges.h"
 #include "animsys/batch/deck_sequences.h"
 #include "animsys/core/activity_table.h"
 #include "animsys/core/angle_table.h"
+#include "animsys/core/core_charges.h"
+#include "animsys/core/routines.h"
 #include "animsys/core/spic_array.h"
 #include "animsys/library/libraries.h"
 #include "emulator/core/error.h"
@@ -91,8 +92,14 @@ private:
     void name_free(Plan& p);
     void remember(const Plan& p, Known k) {
         k.in_deck = true;
-        m_known[{p.self.index, p.self.name, p.self.name2}] = k;
+        const Key key{p.self.index, p.self.name, p.self.name2};
+        enter(key);
+        m_known[key] = k;
     }
+    // The program's table of items checked, searched (the entries compared up to the key, or
+    // all of them) and written; m_known and m_absent hold what its entries say.
+    void search_table(const Key& key);
+    void enter(const Key& key);
 
     void check_upic(Plan& p, const UpicItem& u);
     void check_spic(Plan& p, const SpicItem& s);
@@ -154,13 +161,29 @@ private:
     detail::Builder m_builder;
     std::map<Key, Known> m_known; // deck items so far, then library rows as found
     std::set<Key> m_absent;       // library searches that found nothing
+    std::vector<Key> m_table;     // both, in the order the program's table has them
     std::optional<std::vector<IndexRow>> m_frame_sets{};
     std::map<std::string, std::pair<std::uint32_t, std::uint32_t>> m_scene_addresses{};
     LoadReport m_report{};
 };
 
+void Loader::search_table(const Key& key) {
+    const auto at = std::find(m_table.begin(), m_table.end(), key);
+    loader_charges::items_compared(m_s, static_cast<std::uint64_t>(at == m_table.end()
+                                                                       ? m_table.size()
+                                                                       : at - m_table.begin() + 1));
+}
+
+void Loader::enter(const Key& key) {
+    loader_charges::entry_written(m_s);
+    if (std::find(m_table.begin(), m_table.end(), key) == m_table.end()) {
+        m_table.push_back(key);
+    }
+}
+
 const Known* Loader::known(IndexId index, const std::string& name, const std::string& name2) {
     const Key key{index, name, name2};
+    search_table(key);
     if (const auto it = m_known.find(key); it != m_known.end()) {
         return &it->second;
     }
@@ -168,6 +191,7 @@ const Known* Loader::known(IndexId index, const std::string& name, const std::st
         return nullptr;
     }
     const std::optional<IndexRow> row = m_lib.find(index, name, name2);
+    enter(key);
     if (!row) {
         m_absent.insert(key);
         return nullptr;
@@ -184,20 +208,28 @@ const Known* Loader::frame_set(const std::string& name) {
     if (!m_frame_sets) {
         m_frame_sets = m_lib.list(IndexId::seqfs);
     }
+    // The SEQFS rows listed once, searched by name each time (up to the one, or all).
+    std::uint64_t compared = 0;
     for (const IndexRow& row : *m_frame_sets) {
+        ++compared;
         if (row.name == name) {
+            charges::names_compared(m_s, compared);
             Known k{.kind = row.kind,
                     .frames = get_h(std::span(row.specific).subspan(0, 2)),
                     .name2 = row.name2,
                     .row = row};
-            return &(m_known[{IndexId::seqfs, name, row.name2}] = k);
+            const Key key{IndexId::seqfs, name, row.name2};
+            enter(key);
+            return &(m_known[key] = k);
         }
     }
+    charges::names_compared(m_s, compared);
     return nullptr;
 }
 
 const Known& Loader::need(Plan& p, const std::string& field, int card, const ItemRef& ref,
                           std::initializer_list<std::uint8_t> kinds) {
+    loader_charges::items_compared(m_s, 1); // the referee against the item itself
     if (ref == p.self) {
         refuse(p, field, card, item_text(ref) + " CANNOT REFER TO ITSELF");
     }
@@ -206,7 +238,11 @@ const Known& Loader::need(Plan& p, const std::string& field, int card, const Ite
     if (k == nullptr) {
         refuse(p, field, card, item_text(ref) + " IS NOT IN THE LIBRARY NOR IN THE DECK");
     }
-    if (std::find(kinds.begin(), kinds.end(), k->kind) == kinds.end()) {
+    const auto kind_at = std::find(kinds.begin(), kinds.end(), k->kind);
+    loader_charges::kinds_compared(
+        m_s, static_cast<std::uint64_t>(kind_at == kinds.end() ? kinds.size()
+                                                               : kind_at - kinds.begin() + 1));
+    if (kind_at == kinds.end()) {
         std::string is = "KIND X'0" + std::to_string(k->kind) + "'";
         if (ref.index == IndexId::cc) {
             is = std::string("AN ") + curve_word(k->kind);
@@ -221,13 +257,19 @@ const Known& Loader::need(Plan& p, const std::string& field, int card, const Ite
     if (ref.index == IndexId::seqfs) {
         stored.name2 = k->name2;
     }
-    if (std::find(p.refs.begin(), p.refs.end(), stored) == p.refs.end()) {
+    const auto listed = std::find(p.refs.begin(), p.refs.end(), stored);
+    loader_charges::items_compared(
+        m_s, static_cast<std::uint64_t>(listed == p.refs.end() ? p.refs.size()
+                                                               : listed - p.refs.begin() + 1));
+    if (listed == p.refs.end()) {
+        loader_charges::reference_listed(m_s);
         p.refs.push_back(stored); // one count for each referring item (R-S7)
     }
     return *k;
 }
 
 const Known& Loader::need_pic(Plan& p, const std::string& field, const PicRef& pic, bool spic_ok) {
+    loader_charges::fields_tested(m_s, 1); // A.B or A
     if (pic.is_upic) {
         return need(p, field, p.card, ItemRef{IndexId::upic, pic.a, pic.b});
     }
@@ -245,6 +287,7 @@ void Loader::name_free(Plan& p) {
     if (k == nullptr) {
         return;
     }
+    loader_charges::replace_checked(m_s);
     const std::string text = item_text(p.self);
     if (k->in_deck) { // the parser keeps names unique; a second ACT/CAMERA pair is the same
         refuse(p, "NAME", p.card, text + " IS ALREADY IN THE DECK");
@@ -266,7 +309,9 @@ void Loader::name_free(Plan& p) {
                    .what()); // R-S7: DON'T MODIFY
     }
     p.replaces = true;
-    m_known.erase({p.self.index, p.self.name, p.self.name2}); // the deck's version from now on
+    const Key key{p.self.index, p.self.name, p.self.name2};
+    m_known.erase(key); // the deck's version from now on
+    std::erase(m_table, key);
 }
 
 void Loader::check_upic(Plan& p, const UpicItem& u) {
@@ -277,15 +322,21 @@ void Loader::check_upic(Plan& p, const UpicItem& u) {
 void Loader::check_spic(Plan& p, const SpicItem& s) {
     name_free(p);
     auto a_of = [&](const SpicNode& n) { return n.a.empty() ? s.name : n.a; };
+    // A father found among the nodes by name (up to it) and tested for a label.
     auto node_named = [&](const std::string& b) -> const SpicNode& {
-        return *std::find_if(s.nodes.begin(), s.nodes.end(),
-                             [&](const SpicNode& n) { return n.b == b; });
+        const auto it = std::find_if(s.nodes.begin(), s.nodes.end(),
+                                     [&](const SpicNode& n) { return n.b == b; });
+        charges::names_compared(m_s, static_cast<std::uint64_t>(it - s.nodes.begin()) + 1);
+        loader_charges::fields_tested(m_s, 1);
+        return *it;
     };
     for (const SpicNode& node : s.nodes) {
+        loader_charges::fields_tested(m_s, 1); // a label?
         if (node.is_label) {
             continue;
         }
         need(p, "NODE " + node.b, node.card, ItemRef{IndexId::upic, a_of(node), node.b});
+        loader_charges::fields_tested(m_s, 2); // HINGE given, a father
         if (node.hinge == 0 || node.father.empty()) {
             continue;
         }
@@ -298,6 +349,7 @@ void Loader::check_spic(Plan& p, const SpicItem& s) {
             continue;
         }
         const Known* father = known(IndexId::upic, a_of(*up), up->b);
+        loader_charges::hinges_checked(m_s, 1);
         const int hu = father->hinges_used;
         if (node.hinge > hu + 1) {
             refuse(p, "HINGE", node.card,
@@ -312,13 +364,23 @@ void Loader::check_spic(Plan& p, const SpicItem& s) {
 
 // R-A6: angle-table rows whose name the SPIC lacks are ignored; the report says which.
 void Loader::check_angle_names(const Plan& p, const SequenceItem& q) {
-    std::set<std::string> nodes;
-    if (const auto it = std::find_if(m_deck.spics.begin(), m_deck.spics.end(),
-                                     [&](const SpicItem& s) { return s.name == q.spic; });
+    // The deck's items searched by name (up to the one, or all), then each list made: every
+    // row's kind tested, the names kept; then each table row's name against the nodes.
+    auto search = [&](const auto& items, auto named) {
+        const auto it = std::find_if(items.begin(), items.end(), named);
+        charges::names_compared(
+            m_s,
+            static_cast<std::uint64_t>(it == items.end() ? items.size() : it - items.begin() + 1));
+        return it;
+    };
+    std::vector<std::string> nodes;
+    std::uint64_t node_rows = 0;
+    if (const auto it = search(m_deck.spics, [&](const SpicItem& s) { return s.name == q.spic; });
         it != m_deck.spics.end()) {
         for (const SpicNode& n : it->nodes) {
+            ++node_rows;
             if (!n.is_label) {
-                nodes.insert(n.b);
+                nodes.push_back(n.b);
             }
         }
     } else {
@@ -329,17 +391,20 @@ void Loader::check_angle_names(const Plan& p, const SequenceItem& q) {
             ~Freed() { spic.free_arrays(); }
         } freed{spic};
         for (const anim::SpicNode& n : spic.nodes()) {
+            ++node_rows;
             if (n.kind == SpicRowKind::upic || n.kind == SpicRowKind::frame_set) {
-                nodes.insert(n.name);
+                nodes.push_back(n.name);
             }
         }
     }
+    charges::rows_listed(m_s, node_rows, nodes.size());
     std::vector<std::string> rows;
-    if (const auto it =
-            std::find_if(m_deck.angle_tables.begin(), m_deck.angle_tables.end(),
-                         [&](const AngleTableItem& t) { return t.name == q.angle_table; });
+    std::uint64_t table_rows = 0;
+    if (const auto it = search(m_deck.angle_tables,
+                               [&](const AngleTableItem& t) { return t.name == q.angle_table; });
         it != m_deck.angle_tables.end()) {
         for (const AngleRow& r : it->rows) {
+            ++table_rows;
             if (r.kind == AngleRowKind::segment) {
                 rows.push_back(r.name);
             }
@@ -353,13 +418,15 @@ void Loader::check_angle_names(const Plan& p, const SequenceItem& q) {
             ~Freed() { area.free(handle); }
         } freed{m_area, table.handle()};
         for (int r = 1; r <= table.rows_used(); ++r) {
+            ++table_rows;
             if (table.row_kind(r) == anim::AngleRowKind::segment) {
                 rows.push_back(table.name(r));
             }
         }
     }
+    charges::rows_listed(m_s, table_rows, rows.size());
     for (const std::string& r : rows) {
-        if (!nodes.contains(r)) {
+        if (search(nodes, [&](const std::string& n) { return n == r; }) == nodes.end()) {
             m_report.notes.push_back("card " + std::to_string(p.card) + " (" + p.what +
                                      "): ANGLE TABLE " + q.angle_table + " ROW " + r +
                                      " NAMES NO NODE OF SPIC " + q.spic + ": IGNORED (R-A6)");
@@ -411,6 +478,7 @@ void Loader::check_continuation(Plan& p, const ContinuationData& c, bool camera)
     const std::pair<const char*, const std::string*> curves[] = {
         {"TCC", &c.tcc}, {"ACC", &c.acc}, {"RCC", &c.rcc}, {"SCC", &c.scc}};
     const std::uint8_t kinds[] = {0x01, 0x02, 0x03, 0x04};
+    loader_charges::fields_tested(m_s, camera ? 5 : 4); // each slot blank or not
     for (std::size_t i = 0; i < 4; ++i) {
         if (!curves[i].second->empty()) {
             need(p, curves[i].first, c.card, ItemRef{IndexId::cc, *curves[i].second, {}},
@@ -433,7 +501,9 @@ std::uint16_t Loader::library_last_frame(const std::string& scene) {
             ArrayHandle handle;
             ~Freed() { area.free(handle); }
         } freed{m_area, acts.handle()};
-        for (const Activity& a : acts.activities()) {
+        const std::vector<Activity> list = acts.activities();
+        charges::field_check(m_area, list.size()); // each FF against the last so far
+        for (const Activity& a : list) {
             last = std::max(last, a.ff);
         }
     }
@@ -443,7 +513,9 @@ std::uint16_t Loader::library_last_frame(const std::string& scene) {
         ArrayHandle handle;
         ~Freed() { area.free(handle); }
     } freed{m_area, cams.handle()};
-    for (const CameraInstruction& c : cams.instructions()) {
+    const std::vector<CameraInstruction> list = cams.instructions();
+    charges::field_check(m_area, list.size());
+    for (const CameraInstruction& c : list) {
         last = std::max(last, c.ff);
     }
     return last;
@@ -452,13 +524,17 @@ std::uint16_t Loader::library_last_frame(const std::string& scene) {
 void Loader::check_scene(Plan& p, const SceneItem& s) {
     name_free(p);
     std::uint16_t last = 0;
-    std::set<std::string> activities;
+    std::vector<std::string> activities;
+    // Every ACT and CAMERA table of the deck compared by its scene's name; for each of this
+    // scene's, its place in the deck checked, then each row's fields (deck_loader_charges.h).
+    charges::names_compared(m_s, m_deck.activity_tables.size() + m_deck.camera_tables.size());
     for (const ActivityTableItem& t : m_deck.activity_tables) {
         if (t.scene != s.name) {
             continue;
         }
         Plan sub = p;
         sub.what = "ACT SCENE=" + s.name;
+        charges::field_check(m_area, 1);
         if (t.card > s.card) {
             refuse(sub, "SCENE", t.card, "THE ACT CARDS OF A SCENE COME BEFORE ITS SCENE CARD");
         }
@@ -466,10 +542,13 @@ void Loader::check_scene(Plan& p, const SceneItem& s) {
             need(sub, "SEQUENCE", r.card, ItemRef{IndexId::seq, r.sequence, {}},
                  {0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07, 0x08, 0x09, 0x0A, 0x0B, 0x0C, 0x0D,
                   0x0E, 0x0F});
+            loader_charges::fields_tested(m_s, 1); // a continuation
             if (r.continuation) {
                 check_continuation(sub, *r.continuation, false);
             }
-            activities.insert(r.name);
+            loader_charges::names_kept(m_s, 1);
+            activities.push_back(r.name);
+            charges::field_check(m_area, 1); // FF against the last so far
             last = std::max(last, static_cast<std::uint16_t>(r.ff));
         }
         p.refs = sub.refs;
@@ -480,17 +559,27 @@ void Loader::check_scene(Plan& p, const SceneItem& s) {
         }
         Plan sub = p;
         sub.what = "CAMERA SCENE=" + s.name;
+        charges::field_check(m_area, 1);
         if (t.card > s.card) {
             refuse(sub, "SCENE", t.card, "THE CAMERA CARDS OF A SCENE COME BEFORE ITS SCENE CARD");
         }
         for (const CameraRow& r : t.rows) {
-            if (!r.tracked.empty() && !activities.contains(r.tracked)) {
-                refuse(sub, "TRACKED", r.card,
-                       "ACTIVITY " + r.tracked + " IS NOT IN THE ACT CARDS OF SCENE " + s.name);
+            loader_charges::fields_tested(m_s, 2); // TRACKED blank, a continuation
+            if (!r.tracked.empty()) {
+                const auto it = std::find(activities.begin(), activities.end(), r.tracked);
+                charges::names_compared(
+                    m_s, static_cast<std::uint64_t>(it == activities.end()
+                                                        ? activities.size()
+                                                        : it - activities.begin() + 1));
+                if (it == activities.end()) {
+                    refuse(sub, "TRACKED", r.card,
+                           "ACTIVITY " + r.tracked + " IS NOT IN THE ACT CARDS OF SCENE " + s.name);
+                }
             }
             if (r.continuation) {
                 check_continuation(sub, *r.continuation, true);
             }
+            charges::field_check(m_area, 1);
             last = std::max(last, static_cast<std::uint16_t>(r.ff));
         }
         p.refs = sub.refs;
@@ -503,6 +592,7 @@ void Loader::check_film(Plan& p, const FilmItem& f) {
     for (const std::string& scene : f.scenes) {
         const Known& k = need(p, "SCENES", p.card, ItemRef{IndexId::scn, scene, {}});
         detail::FilmRow row{.scene = scene, .last_frame = k.last_frame};
+        loader_charges::fields_tested(m_s, 1); // in the deck or in SCN.INDEX
         if (!k.in_deck) {
             row.last_frame = library_last_frame(scene);
             row.act = k.row->addr;
@@ -584,8 +674,12 @@ bool Loader::plan_scene_table(Plan& p) {
     const std::size_t i = p.entry.index;
     const std::string scene = act ? m_deck.activity_tables[i].scene : m_deck.camera_tables[i].scene;
     const int card = act ? m_deck.activity_tables[i].card : m_deck.camera_tables[i].card;
-    if (std::none_of(m_deck.scenes.begin(), m_deck.scenes.end(),
-                     [&](const SceneItem& s) { return s.name == scene; })) {
+    const auto it = std::find_if(m_deck.scenes.begin(), m_deck.scenes.end(),
+                                 [&](const SceneItem& s) { return s.name == scene; });
+    charges::names_compared(m_s, static_cast<std::uint64_t>(it == m_deck.scenes.end()
+                                                                ? m_deck.scenes.size()
+                                                                : it - m_deck.scenes.begin() + 1));
+    if (it == m_deck.scenes.end()) {
         throw emu::InputError("card " + std::to_string(card) + " (" + (act ? "ACT" : "CAMERA") +
                               " SCENE=" + scene +
                               ", SCENE): THE DECK HAS NO SCENE STATEMENT NAME=" + scene);
@@ -624,14 +718,16 @@ void Loader::build_scene(Plan& p) {
     p.built = m_builder.scene(name, act, cam);
 }
 
+// The library form is taken from the item's arrays in core now, just before it is written.
 IndexRow Loader::store(const Plan& p, StoredItem& out, Replace replace, std::uint8_t kind) {
+    const detail::LibraryForm form = m_builder.library_form(p.built);
     const IndexRow row = m_lib.store(StoreRequest{.index = p.self.index,
                                                   .kind = kind,
                                                   .name = p.self.name,
                                                   .name2 = p.self.name2,
-                                                  .specific = p.built.specific,
+                                                  .specific = form.specific,
                                                   .replace = replace},
-                                     p.built.bytes);
+                                     form.bytes);
     out.bytes = row.len;
     out.where =
         "BLOCK " + std::to_string(row.addr >> 16) + " OFFSET " + std::to_string(row.addr & 0xFFFF);
@@ -666,7 +762,7 @@ IndexRow Loader::store_curve(Plan& p, StoredItem& out, Replace replace) {
 
 IndexRow Loader::store_sequence(Plan& p, StoredItem& out, Replace replace) {
     const SequenceItem& q = m_deck.sequences[p.entry.index];
-    const detail::Built& b = p.built;
+    const detail::LibraryForm b = m_builder.sequence_form(q); // the rows in the in-core table
     out.kind = "SEQ";
     out.library = library_dsname(LibraryId::seq);
     const IndexRow row =
@@ -680,7 +776,7 @@ IndexRow Loader::store_sequence(Plan& p, StoredItem& out, Replace replace) {
 }
 
 IndexRow Loader::store_scene(Plan& p, StoredItem& out, Replace replace) {
-    const detail::Built& b = p.built;
+    const detail::LibraryForm b = m_builder.library_form(p.built);
     out.kind = "SCENE";
     out.library = std::string(library_dsname(LibraryId::act)) + "+CIT";
     const IndexRow row = m_lib.store_scene(p.self.name, SceneTables{b.bytes, b.bytes2, 0}, replace);
@@ -700,7 +796,7 @@ IndexRow Loader::store_film(Plan& p, StoredItem& out, Replace replace) {
             r.cit = it->second.second;
         }
     }
-    p.built.bytes = m_builder.film_bytes(p.built.arrays.front().handle, p.film);
+    m_builder.film_addresses(p.built, p.film);
     return store(p, out, replace, 0x01);
 }
 

@@ -138,15 +138,23 @@ ArrayHandle load_library_form(ArrayArea& area, ArrayKind kind, const ArrayName& 
 
 namespace detail {
 
-// What phase 2 hands to phase 3 for one item. The builder (deck_loader_build.cpp) sees only
-// the views of animsys/core; the filer (deck_loader.cpp) only the libraries.
+// What phase 2 hands to phase 3 for one item: its arrays, which stay in core until it is filed.
+// Phase 3 takes the library form from them then (LibraryForm), so that what is filed is what
+// core holds; nothing of the item is kept on the host in between. A sequence has no array of
+// its own: its rows are in the in-core sequence table, found there by name when it is filed.
+// The builder (deck_loader_build.cpp) sees only the views of animsys/core; the filer
+// (deck_loader.cpp) only the libraries.
 struct Built {
+    std::vector<CoreArray> arrays{};
+};
+
+// An item's library form as phase 3 takes it from core, just before it is written.
+struct LibraryForm {
     std::vector<std::uint8_t> bytes{};             // library form; a scene: its activity table
     std::vector<std::uint8_t> bytes2{};            // a scene: its camera table
     std::vector<std::vector<std::uint8_t>> rows{}; // a sequence: its 1-3 rows of 20 bytes
     std::array<std::uint8_t, 8> specific{};        // index bytes 24-31 (layouts.md section 11)
-    std::vector<CoreArray> arrays{};
-    int sequence_row = 0;
+    int sequence_row = 0;                          // a sequence: its primary row in the table
 };
 
 // A scene of a film: its last frame and SCN.INDEX addresses (packed block, offset).
@@ -169,10 +177,15 @@ public:
     Built sequence(const SequenceItem& item);
     // A scene's two tables: its ACT and CAMERA items (either may be absent: an empty table).
     Built scene(const std::string& name, const ActivityTableItem* act, const CameraTableItem* cam);
-    // The film table with the rows given; addresses still 0 are set by film_bytes.
+    // The film table with the rows given; addresses still 0 are set by film_addresses.
     Built film(const FilmItem& item, const std::vector<FilmRow>& rows);
-    // The film's library form once its scenes' SCN.INDEX addresses are known.
-    std::vector<std::uint8_t> film_bytes(ArrayHandle film, const std::vector<FilmRow>& rows);
+    // The film's rows given their scenes' SCN.INDEX addresses, once these are known.
+    void film_addresses(const Built& film, const std::vector<FilmRow>& rows);
+    // The library form of a built item (not a sequence), read from its arrays in core now, and
+    // the index-specific bytes from their headers and rows.
+    LibraryForm library_form(const Built& built);
+    // A sequence's rows as they sit in the in-core sequence table now.
+    LibraryForm sequence_form(const SequenceItem& item);
     // Frees one built item's arrays (a sequence's rows stay in the in-core table).
     void release(const Built& built);
     // After an error: frees every array this builder allocated and takes the rows it put into

@@ -1,14 +1,18 @@
 // Phase 2 of the R-I6 LOAD job (deck_loader.h): each item of a parsed deck (docs/batch-input.md)
 // built in emulated core through its view (docs/layouts.md sections 2-10: UpicArray, SpicArray,
 // AngleTable, SequenceTable, ActivityTable, CameraTable, ControlPathCurve, RotationScaleCurve,
-// FilmTable), values rounded to short HFP as the views store card input (section 0),
-// and its library form taken (item_bytes). This file sees only animsys/core; the libraries are
-// deck_loader.cpp's, since film_table.h and index_rows.h each define anim::LibraryAddress.
+// FilmTable), values rounded to short HFP as the views store card input (section 0). The
+// library form is taken from those arrays only when the item is filed (library_form). What the
+// views do not charge themselves is charged here (deck_loader_charges.h). This file sees only
+// animsys/core; the libraries are deck_loader.cpp's, since film_table.h and index_rows.h each
+// define anim::LibraryAddress.
 #include "animsys/batch/deck_loader.h"
+#include "animsys/batch/deck_loader_charges.h"
 #include "animsys/batch/deck_sequences.h"
 #include "animsys/core/activity_table.h"
 #include "animsys/core/angle_table.h"
 #include "animsys/core/control_curve.h"
+#include "animsys/core/core_charges.h"
 #include "animsys/core/film_table.h"
 #include "animsys/core/sequence_table.h"
 #include "animsys/core/spic_array.h"
@@ -71,6 +75,8 @@ Built Builder::upic(const UpicItem& item) {
                                 .y = h.y.value,
                                 .intensity = static_cast<std::int16_t>(h.visible ? 1 : 0)};
         if (k == 0) {
+            // set_point charges nothing of its own: the pivot's row stored as add_hinge's is.
+            charges::row_store(m_area, upic_row_bytes);
             u.set_point(anim::UpicArray::pivot_row, p);
         } else {
             (void)u.add_hinge(p);
@@ -82,11 +88,6 @@ Built Builder::upic(const UpicItem& item) {
                                           .intensity = static_cast<std::int16_t>(point.intensity)});
     }
     Built out;
-    out.bytes = u.item_bytes();
-    put_h(out.specific, 0, u.rows_used());
-    put_h(out.specific, 2, u.hinges_used());
-    put_h(out.specific, 4, u.rows_allowed());
-    put_h(out.specific, 6, u.hinges_allowed());
     out.arrays.push_back({ArrayKind::upic, u.handle()});
     return out;
 }
@@ -108,21 +109,23 @@ Built Builder::spic(const SpicItem& item) {
             row_of[node.b] = anim::SpicArray::principal_row;
             continue;
         }
-        const int father = row_of.at(node.father); // the parser admits earlier fathers only
+        // The father's row: the nodes so far searched by name, up to it (the parser admits
+        // earlier fathers only).
+        const auto up = std::find_if(item.nodes.begin(), item.nodes.begin() + k,
+                                     [&](const SpicNode& n) { return n.b == node.father; });
+        charges::names_compared(m_area.supervisor(),
+                                static_cast<std::uint64_t>(up - item.nodes.begin()) + 1);
+        const int father = row_of.at(node.father);
+        if (node.is_label) {
+            // add_label charges nothing of its own: the search and the row as add_son's.
+            charges::header(m_area);
+            charges::name_search(m_area, s.rows_used());
+            charges::row_store(m_area, spic_row_bytes);
+        }
         row_of[node.b] =
             node.is_label ? s.add_label(father, node.b) : s.add_son(father, node.b, a, node.hinge);
     }
     Built out;
-    out.bytes = s.item_bytes();
-    int upic_nodes = 0;
-    for (std::size_t off = spic_row_bytes; off + spic_row_bytes <= out.bytes.size();
-         off += spic_row_bytes) {
-        const auto kind = static_cast<SpicRowKind>(out.bytes[off + 14]);
-        upic_nodes += kind == SpicRowKind::upic || kind == SpicRowKind::frame_set ? 1 : 0;
-    }
-    put_h(out.specific, 0, h_at(out.bytes, 2));
-    put_h(out.specific, 2, upic_nodes);
-    put_h(out.specific, 4, h_at(out.bytes, 0));
     out.arrays.push_back({ArrayKind::spic, s.handle()});
     return out;
 }
@@ -136,14 +139,12 @@ Built Builder::angle_table(const AngleTableItem& item) {
     }
     for (const AngleRow& row : item.rows) {
         const int r = t.add_row(row.name, row.free);
+        loader_charges::values_stored(m_area.supervisor(), row.values.size());
         for (std::size_t k = 0; k < row.values.size(); ++k) {
             t.set_value(r, static_cast<int>(k) + 1, row.values[k].value);
         }
     }
     Built out;
-    out.bytes = t.item_bytes();
-    put_h(out.specific, 0, t.rows_used());
-    put_h(out.specific, 2, t.key_frames_used());
     out.arrays.push_back({ArrayKind::angle_table, t.handle()});
     return out;
 }
@@ -161,8 +162,8 @@ Built Builder::curve(const CurveItem& item) {
         anim::ControlPathCurve c =
             anim::ControlPathCurve::create(m_area, kind, item.name, points, spare);
         track(c.handle());
-        out.bytes = c.upic().item_bytes();
-        put_h(out.specific, 0, c.point_count());
+        // create stores the first point by set_point, which charges nothing of its own.
+        charges::row_store(m_area, upic_row_bytes);
         out.arrays.push_back({kind, c.handle()});
         return out;
     }
@@ -171,11 +172,10 @@ Built Builder::curve(const CurveItem& item) {
     anim::RotationScaleCurve c =
         anim::RotationScaleCurve::create(m_area, kind, item.name, std::max({item.estimate, n, 1}));
     track(c.handle());
+    loader_charges::values_stored(m_area.supervisor(), item.values.size());
     for (const Decimal& v : item.values) {
         (void)c.append(v.value);
     }
-    out.bytes = c.item_bytes();
-    put_h(out.specific, 0, c.rows_used());
     out.arrays.push_back({kind, c.handle()});
     return out;
 }
@@ -208,17 +208,9 @@ Built Builder::sequence(const SequenceItem& item) {
         table.remove(item.name);
         m_displaced.push_back(rows);
     }
-    Built out;
-    out.sequence_row = table.insert(entry);
+    (void)table.insert(entry);
     m_inserted.push_back(item.name);
-    const std::size_t k = encoded.size() / sequence_row_bytes;
-    for (std::size_t i = 0; i < k; ++i) {
-        // The library form is the rows as they sit in the in-core table.
-        std::vector<std::uint8_t> row(sequence_row_bytes);
-        m_area.storage().load_bytes(table.row_address(out.sequence_row + static_cast<int>(i)), row);
-        out.rows.push_back(std::move(row));
-    }
-    return out;
+    return {};
 }
 
 Built Builder::scene(const std::string& name, const ActivityTableItem* act,
@@ -246,6 +238,10 @@ Built Builder::scene(const std::string& name, const ActivityTableItem* act,
             if (r.continuation) {
                 x.cont = continuation_of(*r.continuation);
             }
+            // add charges nothing of its own: the activities so far compared by name, the
+            // row (and its continuation row) stored.
+            charges::names_compared(m_area.supervisor(), a.activities().size());
+            charges::row_store(m_area, activity_row_bytes * (r.continuation ? 2U : 1U));
             (void)a.add(x);
         }
     }
@@ -269,11 +265,13 @@ Built Builder::scene(const std::string& name, const ActivityTableItem* act,
             if (r.continuation) {
                 x.cont = continuation_of(*r.continuation);
             }
+            // add charges nothing of its own: F0 and FF of each instruction so far compared
+            // with the new one's, the row (and its continuation row) stored.
+            charges::field_check(m_area, 2 * c.instructions().size());
+            charges::row_store(m_area, activity_row_bytes * (r.continuation ? 2U : 1U));
             (void)c.add(x);
         }
     }
-    out.bytes = a.item_bytes();
-    out.bytes2 = c.item_bytes();
     out.arrays.push_back({ArrayKind::activity_table, a.handle()});
     out.arrays.push_back({ArrayKind::camera_table, c.handle()});
     return out;
@@ -284,6 +282,7 @@ Built Builder::film(const FilmItem& item, const std::vector<FilmRow>& rows) {
         anim::FilmTable::create(m_area, item.name, std::max(static_cast<int>(rows.size()), 1));
     track(f.handle());
     for (const FilmRow& r : rows) {
+        charges::row_store(m_area, film_row_bytes); // add charges nothing of its own
         (void)f.add(anim::FilmScene{.scene = r.scene,
                                     .last_frame = r.last_frame,
                                     .act = {static_cast<std::uint16_t>(r.act >> 16),
@@ -292,22 +291,131 @@ Built Builder::film(const FilmItem& item, const std::vector<FilmRow>& rows) {
                                             static_cast<std::uint16_t>(r.cit & 0xFFFF)}});
     }
     Built out;
-    out.bytes = f.item_bytes();
-    put_h(out.specific, 0, f.rows_used());
-    put_h(out.specific, 2, f.total_frames());
     out.arrays.push_back({ArrayKind::film_table, f.handle()});
     return out;
 }
 
-std::vector<std::uint8_t> Builder::film_bytes(ArrayHandle film, const std::vector<FilmRow>& rows) {
-    anim::FilmTable f(m_area, film);
+void Builder::film_addresses(const Built& film, const std::vector<FilmRow>& rows) {
+    anim::FilmTable f(m_area, film.arrays.front().handle);
     for (const FilmRow& r : rows) {
+        // set_addresses charges nothing of its own: the rows searched by the scene's name,
+        // each of them (a scene may come twice), and the row rewritten.
+        charges::names_compared(m_area.supervisor(), f.rows_used());
+        charges::row_store(m_area, film_row_bytes);
         f.set_addresses(
             r.scene,
             {static_cast<std::uint16_t>(r.act >> 16), static_cast<std::uint16_t>(r.act & 0xFFFF)},
             {static_cast<std::uint16_t>(r.cit >> 16), static_cast<std::uint16_t>(r.cit & 0xFFFF)});
     }
-    return f.item_bytes();
+}
+
+LibraryForm Builder::library_form(const Built& built) {
+    emu::Supervisor& s = m_area.supervisor();
+    LibraryForm out;
+    const CoreArray& array = built.arrays.front();
+    switch (array.kind) {
+    case ArrayKind::upic: {
+        const anim::UpicArray u(m_area, array.handle);
+        out.bytes = u.item_bytes();
+        loader_charges::specific_filled(s, 4);
+        put_h(out.specific, 0, u.rows_used());
+        put_h(out.specific, 2, u.hinges_used());
+        put_h(out.specific, 4, u.rows_allowed());
+        put_h(out.specific, 6, u.hinges_allowed());
+        break;
+    }
+    case ArrayKind::spic: {
+        out.bytes = anim::SpicArray(m_area, array.handle).item_bytes();
+        // NU and NA from the item's header; its UPIC nodes counted by their KIND.
+        int upic_nodes = 0;
+        std::uint64_t rows = 0;
+        for (std::size_t off = spic_row_bytes; off + spic_row_bytes <= out.bytes.size();
+             off += spic_row_bytes) {
+            const auto kind = static_cast<SpicRowKind>(out.bytes[off + 14]);
+            upic_nodes += kind == SpicRowKind::upic || kind == SpicRowKind::frame_set ? 1 : 0;
+            ++rows;
+        }
+        charges::rows_listed(s, rows, 0);
+        loader_charges::specific_filled(s, 3);
+        put_h(out.specific, 0, h_at(out.bytes, 2));
+        put_h(out.specific, 2, upic_nodes);
+        put_h(out.specific, 4, h_at(out.bytes, 0));
+        break;
+    }
+    case ArrayKind::angle_table: {
+        const anim::AngleTable t(m_area, array.handle);
+        out.bytes = t.item_bytes();
+        loader_charges::specific_filled(s, 2);
+        put_h(out.specific, 0, t.rows_used());
+        put_h(out.specific, 2, t.key_frames_used());
+        break;
+    }
+    case ArrayKind::tcc:
+    case ArrayKind::acc: {
+        const anim::ControlPathCurve c(m_area, array.handle);
+        out.bytes = c.upic().item_bytes();
+        loader_charges::specific_filled(s, 1);
+        put_h(out.specific, 0, c.point_count());
+        break;
+    }
+    case ArrayKind::rcc:
+    case ArrayKind::scc: {
+        const anim::RotationScaleCurve c(m_area, array.handle);
+        out.bytes = c.item_bytes();
+        loader_charges::specific_filled(s, 1);
+        put_h(out.specific, 0, c.rows_used());
+        break;
+    }
+    case ArrayKind::activity_table:
+        out.bytes = anim::ActivityTable(m_area, array.handle).item_bytes();
+        out.bytes2 = anim::CameraTable(m_area, built.arrays.at(1).handle).item_bytes();
+        break;
+    case ArrayKind::film_table: {
+        const anim::FilmTable f(m_area, array.handle);
+        out.bytes = f.item_bytes();
+        loader_charges::frames_summed(s, f.rows_used());
+        loader_charges::specific_filled(s, 2);
+        put_h(out.specific, 0, f.rows_used());
+        put_h(out.specific, 2, f.total_frames());
+        break;
+    }
+    default:
+        throw ArrayError(std::string("no library form is filed from a ") +
+                         array_kind_name(array.kind));
+    }
+    return out;
+}
+
+LibraryForm Builder::sequence_form(const SequenceItem& item) {
+    // The entry found in the in-core table by its name (the rows up to it compared), its
+    // continuation rows (X'FF' in byte 1) counted after it, and its rows copied out of core.
+    const anim::SequenceTable table(m_area, sequence_table());
+    const emu::CoreStorage& core = m_area.storage();
+    charges::header(m_area);
+    LibraryForm out;
+    const int r = table.row_of(item.name);
+    if (r == 0) {
+        throw ArrayError("sequence " + item.name + " is not in the in-core sequence table");
+    }
+    charges::name_search(m_area, static_cast<std::uint64_t>(r));
+    int k = 1;
+    std::uint64_t tested = 0;
+    while (r + k <= table.rows_used() && k < 3) {
+        ++tested;
+        if (core.load_u8(table.row_address(r + k)) != 0xFF) {
+            break;
+        }
+        ++k;
+    }
+    loader_charges::fields_tested(m_area.supervisor(), tested);
+    charges::copy_out(m_area, static_cast<std::uint32_t>(k) * sequence_row_bytes);
+    for (int i = 0; i < k; ++i) {
+        std::vector<std::uint8_t> row(sequence_row_bytes);
+        core.load_bytes(table.row_address(r + i), row);
+        out.rows.push_back(std::move(row));
+    }
+    out.sequence_row = r;
+    return out;
 }
 
 void Builder::release(const Built& built) {

@@ -3,8 +3,8 @@
 // 8-byte table header of sections 5, 7, 8, 9 and 10. Every field of a table lives in core.
 #include "animsys/core/row_table.h"
 
+#include "animsys/core/core_charges.h"
 #include "animsys/core/routines.h"
-
 #include "emulator/core/error.h"
 #include "emulator/core/hex_text.h"
 #include "emulator/hfp/hfp.h"
@@ -208,6 +208,9 @@ std::uint32_t RowTable::row_address(int row) const {
 }
 
 std::vector<std::uint8_t> RowTable::item_bytes() const {
+    // The move out of core, as UpicArray's and AngleTable's item_bytes charge it.
+    const Entry called(*m_area, Group::array_io);
+    charges::copy_out(*m_area, table_header_bytes + rows_used() * std::uint32_t{m_width});
     const auto view = m_area->storage().view(m_area->address(m_handle),
                                              table_header_bytes + rows_used() * m_width);
     return {view.begin(), view.end()};

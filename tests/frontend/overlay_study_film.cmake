@@ -2,7 +2,8 @@
 # from 23040 to 64000 bytes with the same six loads (FILM's over PLAY added to the five of the
 # job without film) and the same times; only the core left for arrays falls, by 8192 a row.
 # (The binary-deck loader's CCWs are sized by the largest segment, the root, not by the area, so
-# a larger area takes nothing from the resident region.)
+# a larger area takes nothing from the resident region.) The job's 211239.927 ms: the LOAD job's
+# own checks and builds charged (issue 12, 37.9 ms more CPU) move it on by one 2314 turn, 25 ms.
 # -DM44=path of m44, -DWORK=a scratch directory.
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
@@ -29,7 +30,7 @@ foreach(i RANGE 1 6)
   list(GET rows ${i} row)
   string(REGEX MATCHALL "[^ ]+" fields "${row}")
   string(JOIN " " got ${fields})
-  if(NOT got STREQUAL "${area} 0 1 1 1 1 1 0 1 6 359.133 211214.927 ${arrays} 41120")
+  if(NOT got STREQUAL "${area} 0 1 1 1 1 1 0 1 6 359.133 211239.927 ${arrays} 41120")
     message(FATAL_ERROR "the row at ${area}: '${row}'")
   endif()
   math(EXPR area "${area} + 8192")

@@ -5,6 +5,9 @@
 // the in-core sequence table (R-Q2), golden bytes against docs/layouts.md sections 2, 3, 5 and
 // 11, and the whole job through the 2540 and the 1403.
 #include "animsys/batch/deck_loader.h"
+#include "animsys/batch/deck_loader_charges.h"
+#include "animsys/core/sequence_table.h"
+#include "animsys/core/upic_array.h"
 #include "animsys/library/libraries.h"
 #include "animsys/sequence/motion_mapping.h"
 #include "emulator/core/error.h"
@@ -403,20 +406,27 @@ TEST_F(DeckLoaderTest, RI6_TheJobReadsTheReaderAndPrintsTheListing) {
     EXPECT_EQ(job.load->items.size(), 36U);
     EXPECT_EQ(job.reading_ns, 21'004'306'500); // 349 cards at the 2540's 60 ms and a little
     // The filing starts later by the scan's CPU below, so the 2314 is at another angle.
-    EXPECT_EQ(job.load->filing_ns, 35'599'958'000);
+    // The library forms are taken from core while filing (issue 12), so filing starts its CPU
+    // later still.
+    EXPECT_EQ(job.load->filing_ns, 35'600'131'000);
     // With the index searches, row decoding and ANIM.XREF scans charged (docs/cost-model.md,
     // "Charged core access"): 64.1 ms more CPU, most of it overlapped with the 2314's rotation.
     // Then the deck's scan (docs/cost-model.md, "The rest of the animation system's work"):
     // 349 cards of 72 columns (163.3 ms), their numbers and keywords; and the deck's one
     // sequence, RUN, an SPST of one row, encoded into the in-core table: 2 STC, IC, 3 L, LTR,
-    // CH, 5 BC not taken, 2 LH, 2 ST, 2 STH, 2 CLI, 34,000 ns.
+    // CH, 5 BC not taken, 2 LH, 2 ST, 2 STH, 2 CLI, 34,000 ns. Then the loader's own work
+    // (issue 12; docs/cost-model.md, the deck loader's rows): the table of items checked
+    // searched and written, the referees' kinds and references, the SPICs' hinges, R-A6's
+    // names, what the views do not charge of the build (the pivots' rows, the angle table's
+    // values) and the index-specific bytes and the sequence's rows taken from core: 37.9 ms.
+    const emu::Ticks loader = 37'892'500;
     std::vector<Card> cards;
     for (const dev::CardImage& image : test::shipped_deck_images()) {
         cards.push_back(card_from_image(static_cast<int>(cards.size()) + 1, image));
     }
     const emu::Ticks scan = t.machine->cost_model().cost_of(deck_scan_profile(cards));
     EXPECT_EQ(scan, 193'039'500);
-    EXPECT_EQ(job.cpu_ns, 260'836'500 + scan + 34'000);
+    EXPECT_EQ(job.cpu_ns, 260'836'500 + scan + 34'000 + loader);
     EXPECT_EQ(job.load->library_blocks_written, 36U); // a block for each item
     const std::string paper = t.paper.str();
     EXPECT_NE(paper.find("M44 LOAD JOB   DECK MANWOMAN"), std::string::npos);
@@ -571,6 +581,93 @@ TEST(DeckLoaderFull, RI6AFullLibraryStopsTheFilingAndSaysWhatWasStored) {
     EXPECT_TRUE(lib.find(IndexId::upic, "", "SMALL").has_value());
     EXPECT_FALSE(lib.find(IndexId::upic, "", "BIG").has_value());
     EXPECT_EQ(area.usage().in_use, before.in_use); // the arrays of the load are freed
+}
+
+// Issue 12, "core is the only truth": phase 2 hands phase 3 nothing but the arrays in core (no
+// host copy of a library form), and what is filed is what those arrays hold when it is filed:
+// the UPIC's bytes and index-specific bytes, the sequence's rows in the in-core table.
+static_assert(sizeof(detail::Built) == sizeof(std::vector<CoreArray>),
+              "Built holds the item's arrays and nothing else");
+TEST_F(DeckLoaderTest, RI6_ItemsAreFiledFromTheirArraysInCore) {
+    const Deck deck = deck_of({statement("UPIC", "NAME=.PEG,POINTS=4"),
+                               card({{5, "1.0"}, {15, "0.5"}, {25, "1"}}),
+                               card({{5, "2.0"}, {15, "-0.5"}, {25, "1"}}),
+                               statement("SEQ", "NAME=STILL,CODE=SM,PIC=.PEG"), "END"});
+    const LoadReport r = load_deck(*t.machine, area, lib, deck, {.keep_in_core = true});
+    const StoredItem& peg = item(r, "UPIC", ".PEG");
+    const UpicArray u(area, peg.arrays.at(0).handle);
+    EXPECT_EQ(lib.fetch(IndexId::upic, "", "PEG"), u.item_bytes());
+    const IndexRow row = *lib.find(IndexId::upic, "", "PEG");
+    const auto h = [&](int off) { return get_h(std::span(row.specific).subspan(off, 2)); };
+    EXPECT_EQ(h(0), u.rows_used());
+    EXPECT_EQ(h(2), u.hinges_used());
+    EXPECT_EQ(h(4), u.rows_allowed());
+    EXPECT_EQ(h(6), u.hinges_allowed());
+    const StoredItem& still = item(r, "SEQ", "STILL");
+    ASSERT_TRUE(r.sequence_table.has_value());
+    const SequenceTable table(area, *r.sequence_table);
+    EXPECT_EQ(table.row_of("STILL"), still.sequence_row);
+    const std::vector<Bytes> filed = lib.fetch_sequence("STILL");
+    ASSERT_EQ(filed.size(), 1U);
+    const Bytes rows = core_bytes(*r.sequence_table, 8 + 20U * still.sequence_row);
+    EXPECT_EQ(filed[0], Bytes(rows.end() - 20, rows.end()));
+}
+
+// Issue 12, "every step charged": a phase-1 check is charged its documented mix times its count
+// (docs/cost-model.md, "The rest of the animation system's work", the deck loader's rows). Two
+// decks refused at the same card differ only in SL's TO=: .A, already the item's reference,
+// or .B, the second entry of the table of items checked and a new reference. The second costs
+// one more entry compared (CLI, 2 C, 2 CH, 3 BC not taken, BXLE: 13,750 ns) and a reference
+// added (STC, 2 ST, 2 STH, LH, AH, STH: 15,500 ns); the library is searched for the same names.
+TEST_F(DeckLoaderTest, RI6_APhaseOneCheckIsChargedItsDocumentedMix) {
+    const auto deck = [](const std::string& to) {
+        return deck_of({statement("UPIC", "NAME=.A"), card({{5, "1.0"}, {15, "0.0"}, {25, "1"}}),
+                        statement("UPIC", "NAME=.B"), card({{5, "1.0"}, {15, "0.0"}, {25, "1"}}),
+                        statement("SEQ", "NAME=S1,CODE=SL,FROM=.A,TO=" + to),
+                        statement("SEQ", "NAME=S2,CODE=SSS,SEQ=S2,NC=2"), "END"});
+    };
+    const auto cpu_of = [&](const Deck& d) {
+        const emu::Ticks before = t.machine->supervisor().cpu().total_ns();
+        EXPECT_EQ(error_of(d), "card 6 (SEQ S2, SEQ): SEQUENCE S2 CANNOT REFER TO ITSELF");
+        return t.machine->supervisor().cpu().total_ns() - before;
+    };
+    const std::vector<ControlRow> before = controls();
+    (void)cpu_of(deck(".A")); // the LOAD segment in core for both
+    const emu::Ticks same = cpu_of(deck(".A"));
+    const emu::Ticks other = cpu_of(deck(".B"));
+    const emu::Model44CostModel& model = t.machine->cost_model();
+    using emu::Op;
+    const std::array<emu::OpCount, 5> entry{
+        {{Op::CLI, 1}, {Op::C, 2}, {Op::CH, 2}, {Op::BC_not_taken, 3}, {Op::BXLE, 1}}};
+    const std::array<emu::OpCount, 5> reference{
+        {{Op::STC, 1}, {Op::ST, 2}, {Op::STH, 3}, {Op::LH, 1}, {Op::AH, 1}}};
+    EXPECT_EQ(model.cost_of(entry), 13'750);
+    EXPECT_EQ(model.cost_of(reference), 15'500);
+    EXPECT_EQ(other - same, 13'750 + 15'500);
+    expect_same(before, controls()); // refused: nothing stored
+}
+
+// The deck loader's mixes at the ns docs/cost-model.md gives them.
+TEST_F(DeckLoaderTest, RI6_TheLoaderMixesCostWhatTheCostModelSays) {
+    emu::Supervisor& s = t.machine->supervisor();
+    const auto ns = [&](auto charge) {
+        const emu::Ticks before = s.cpu().total_ns();
+        charge();
+        return s.cpu().total_ns() - before;
+    };
+    namespace c = loader_charges;
+    EXPECT_EQ(ns([&] { c::items_compared(s, 3); }), 3 * 13'750);
+    EXPECT_EQ(ns([&] { c::entry_written(s); }), 29'500);
+    EXPECT_EQ(ns([&] { c::kinds_compared(s, 2); }), 2 * 4'750);
+    EXPECT_EQ(ns([&] { c::reference_listed(s); }), 15'500);
+    EXPECT_EQ(ns([&] { c::replace_checked(s); }), 18'000);
+    EXPECT_EQ(ns([&] { c::fields_tested(s, 4); }), 4 * 2'750);
+    EXPECT_EQ(ns([&] { c::hinges_checked(s, 2); }), 2 * 8'250);
+    EXPECT_EQ(ns([&] { c::specific_filled(s, 4); }), 4 * 3'750);
+    EXPECT_EQ(ns([&] { c::frames_summed(s, 3); }), 3 * 5'000);
+    EXPECT_EQ(ns([&] { c::names_kept(s, 2); }), 2 * 7'500);
+    EXPECT_EQ(ns([&] { c::values_stored(s, 5); }), 5 * 8'750);
+    EXPECT_EQ(ns([&] { c::items_compared(s, 0); }), 0);
 }
 
 } // namespace
