@@ -387,34 +387,10 @@ LibraryForm Builder::library_form(const Built& built) {
 }
 
 LibraryForm Builder::sequence_form(const SequenceItem& item) {
-    // The entry found in the in-core table by its name (the rows up to it compared), its
-    // continuation rows (X'FF' in byte 1) counted after it, and its rows copied out of core.
+    // The entry's rows as they are in the in-core table (SequenceTable::entry_rows).
     const anim::SequenceTable table(m_area, sequence_table());
-    const emu::CoreStorage& core = m_area.storage();
-    charges::header(m_area);
     LibraryForm out;
-    const int r = table.row_of(item.name);
-    if (r == 0) {
-        throw ArrayError("sequence " + item.name + " is not in the in-core sequence table");
-    }
-    charges::name_search(m_area, static_cast<std::uint64_t>(r));
-    int k = 1;
-    std::uint64_t tested = 0;
-    while (r + k <= table.rows_used() && k < 3) {
-        ++tested;
-        if (core.load_u8(table.row_address(r + k)) != 0xFF) {
-            break;
-        }
-        ++k;
-    }
-    loader_charges::fields_tested(m_area.supervisor(), tested);
-    charges::copy_out(m_area, static_cast<std::uint32_t>(k) * sequence_row_bytes);
-    for (int i = 0; i < k; ++i) {
-        std::vector<std::uint8_t> row(sequence_row_bytes);
-        core.load_bytes(table.row_address(r + i), row);
-        out.rows.push_back(std::move(row));
-    }
-    out.sequence_row = r;
+    out.rows = table.entry_rows(item.name, &out.sequence_row);
     return out;
 }
 

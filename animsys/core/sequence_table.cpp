@@ -582,6 +582,55 @@ int SequenceTable::insert(const SequenceEntry& entry) {
     return first;
 }
 
+std::vector<std::vector<std::uint8_t>> SequenceTable::entry_rows(std::string_view name,
+                                                                 int* row) const {
+    const emu::CoreStorage& core = area().storage();
+    charges::header(area());
+    const int r = row_of(name);
+    if (r == 0) {
+        throw ArrayError(what() + ": sequence " + std::string(name) + " is not in the table");
+    }
+    charges::name_search(area(), static_cast<std::uint64_t>(r));
+    int k = 1;
+    std::uint64_t tested = 0;
+    while (r + k <= rows_used() && k < 3) {
+        ++tested;
+        if (core.load_u8(row_address(r + k)) != continuation_mark) {
+            break;
+        }
+        ++k;
+    }
+    // Each row after it tested for the mark: CLI, BC not taken.
+    area().supervisor().charge(
+        std::vector<emu::OpCount>{{emu::Op::CLI, tested}, {emu::Op::BC_not_taken, tested}});
+    charges::copy_out(area(), static_cast<std::uint32_t>(k) * sequence_row_bytes);
+    std::vector<std::vector<std::uint8_t>> rows;
+    for (int i = 0; i < k; ++i) {
+        std::vector<std::uint8_t> bytes(sequence_row_bytes);
+        core.load_bytes(row_address(r + i), bytes);
+        rows.push_back(std::move(bytes));
+    }
+    if (row != nullptr) {
+        *row = r;
+    }
+    return rows;
+}
+
+std::vector<std::vector<std::uint8_t>> rows_made_in_core(ArrayArea& area,
+                                                         const SequenceEntry& entry) {
+    const Entry called(area, Group::array_io);
+    SequenceTable scratch = SequenceTable::create(area, "ZQFILE", 3);
+    try {
+        scratch.insert(entry);
+        std::vector<std::vector<std::uint8_t>> rows = scratch.entry_rows(entry.name);
+        area.free(scratch.handle());
+        return rows;
+    } catch (...) {
+        area.free(scratch.handle());
+        throw;
+    }
+}
+
 int SequenceTable::row_of(std::string_view name) const {
     C6 key{};
     try {

@@ -112,6 +112,17 @@ public:
     void remove(std::string_view name);
     std::vector<SequenceEntry> entries() const;
     int entry_count() const;
+    // The entry's rows as they are in core, to be filed: found by name (the rows up to it
+    // compared), its continuation rows (X'FF' in byte 1) counted after it, its rows copied out,
+    // all charged. ArrayError when the table has no such entry. `row` receives its primary row.
+    std::vector<std::vector<std::uint8_t>> entry_rows(std::string_view name,
+                                                      int* row = nullptr) const;
 };
+
+// An entry that a routine makes to be filed (a mapped or converted sequence) made in core: put
+// into a scratch sequence table (ZQFILE), its rows taken from there as entry_rows gives them,
+// the table freed. So its fields are checked and stored by insert, as every entry's are.
+std::vector<std::vector<std::uint8_t>> rows_made_in_core(ArrayArea& area,
+                                                         const SequenceEntry& entry);
 
 } // namespace anim

@@ -29,18 +29,6 @@ std::string trimmed(const std::string& s) {
     return end == std::string::npos ? std::string() : s.substr(0, end + 1);
 }
 
-// The converted entry encoded (its fields checked and stored into its rows).
-std::vector<Bytes> rows_of(emu::Supervisor& supervisor, const SequenceEntry& e) {
-    const std::vector<std::uint8_t> bytes = encode(e);
-    charges::sequence_encode(supervisor, bytes.size() / sequence_row_bytes);
-    std::vector<Bytes> rows;
-    for (std::size_t at = 0; at < bytes.size(); at += sequence_row_bytes) {
-        rows.emplace_back(bytes.begin() + static_cast<std::ptrdiff_t>(at),
-                          bytes.begin() + static_cast<std::ptrdiff_t>(at + sequence_row_bytes));
-    }
-    return rows;
-}
-
 // What the kept frames hold in core; freed whatever happens (core as it was).
 struct Kept {
     explicit Kept(ArrayArea& a) : area(a) {}
@@ -550,7 +538,8 @@ Conversion convert_to_primary(ArrayArea& area, Libraries& libraries, std::string
         made = rewritten(c, old, *state.nodes[0]);
         c.item_bytes = static_cast<std::uint32_t>(item.size());
     } // the kept frames and what the interpreter read are freed here: core as it was
-    const std::vector<Bytes> rows = rows_of(sup, made);
+    // The converted entry made in core (a sequence table's rows) and filed from there.
+    const std::vector<Bytes> rows = rows_made_in_core(area, made);
     const std::vector<ItemRef> held =
         held_references(libraries, old, ItemRef{IndexId::seq, c.sequence, ""});
     file_conversion(libraries, c, item, rows);

@@ -156,18 +156,12 @@ void match(emu::Supervisor& supervisor, MotionMapping& m, const std::vector<std:
 }
 
 // The new SPST filed, its references raised first.
-void file_mapping(emu::Supervisor& supervisor, Libraries& libraries, const MotionMapping& m,
+void file_mapping(ArrayArea& area, Libraries& libraries, const MotionMapping& m,
                   const SequenceEntry& from) {
     const SequenceEntry made =
         SequenceEntry::spst(m.sequence, m.target_spic, m.angle_table, from.p);
-    const std::vector<std::uint8_t> bytes = encode(made);
-    charges::sequence_encode(supervisor, bytes.size() / sequence_row_bytes);
-    std::vector<Bytes> entry_rows;
-    for (std::size_t at = 0; at < bytes.size(); at += sequence_row_bytes) {
-        entry_rows.emplace_back(bytes.begin() + static_cast<std::ptrdiff_t>(at),
-                                bytes.begin() + static_cast<std::ptrdiff_t>(at) +
-                                    sequence_row_bytes);
-    }
+    // The entry made in core (a sequence table's rows) and filed from there.
+    const std::vector<Bytes> entry_rows = rows_made_in_core(area, made);
     // The references first, so that a kill before the entry is filed leaves counts too high,
     // never too low (layouts.md section 16); a failed filing takes them back.
     const ItemRef referrer{IndexId::seq, m.sequence, ""};
@@ -196,7 +190,7 @@ MotionMapping map_motion(ArrayArea& area, Libraries& libraries, std::string_view
     const std::vector<std::string> nodes = node_names(area, libraries, m.target_spic);
     const std::vector<std::string> rows = segment_names(area, libraries, m.angle_table);
     match(area.supervisor(), m, nodes, rows);
-    file_mapping(area.supervisor(), libraries, m, from);
+    file_mapping(area, libraries, m, from);
     return m;
 }
 

@@ -343,3 +343,56 @@ TEST(SequenceTable, LibraryFormRoundTripsAndLoadChecksEveryRow) {
 
 } // namespace
 } // namespace anim
+
+namespace anim {
+namespace {
+
+Bytes joined(const std::vector<Bytes>& rows) {
+    Bytes all;
+    for (const Bytes& r : rows) {
+        all.insert(all.end(), r.begin(), r.end());
+    }
+    return all;
+}
+
+// Issue 12, core the only truth: a mapped or converted entry is made in a sequence table in core
+// and its rows are taken from there (rows_made_in_core): the same bytes as encode, the scratch
+// table freed again (the array area as it was), every entry of its 1-3 rows.
+TEST(SequenceTable, RQ4RQ6EntriesToFileAreMadeInCore) {
+    Area t;
+    ASSERT_EQ(t.area.blocks().size(), 1U); // the area is one free block
+    for (const SequenceEntry& e : one_of_each()) {
+        const std::vector<Bytes> rows = rows_made_in_core(t.area, e);
+        EXPECT_EQ(joined(rows), encode(e)) << e.name;
+    }
+    ASSERT_EQ(t.area.blocks().size(), 1U);
+    EXPECT_EQ(t.area.blocks().front().kind, ArrayKind::free);
+}
+
+// entry_rows finds the entry among others and takes exactly its rows; a name the table does not
+// hold is refused naming the table and the sequence.
+TEST(SequenceTable, RQ3EntryRowsAreTheEntrysRowsInCore) {
+    Area t;
+    SequenceTable table = SequenceTable::create(t.area, "SEQTAB", 4);
+    int expected_row = 0;
+    int next_row = 1;
+    for (const SequenceEntry& e : one_of_each()) {
+        if (table.row_of(e.name) != 0) {
+            continue; // the SSRS MRUNHT after the CSC one
+        }
+        table.insert(e);
+        expected_row = e.name == "MRUNHT" ? next_row : expected_row;
+        next_row += static_cast<int>(encode(e).size() / sequence_row_bytes);
+    }
+    int row = 0;
+    const std::vector<Bytes> csc = table.entry_rows("MRUNHT", &row);
+    EXPECT_EQ(row, expected_row);
+    EXPECT_EQ(csc.size(), 2U); // three names: the primary row and one continuation
+    EXPECT_EQ(joined(csc), encode(SequenceEntry::concatenation(SequenceCode::CSC, "MRUNHT",
+                                                               {"MANRUN", "HDTURN", "WAVE"})));
+    EXPECT_EQ(error_of<ArrayError>([&] { (void)table.entry_rows("NONE"); }),
+              "sequence table SEQTAB: sequence NONE is not in the table");
+}
+
+} // namespace
+} // namespace anim

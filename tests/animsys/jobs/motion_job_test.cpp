@@ -124,7 +124,7 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
     // libraries were formatted, before the system pack held it; the others from the pack.
     // MEASURE is not called by this job.
     const std::vector<std::string> segments{
-        "ANIMROOT (ROOT)   X'00A50'  21600 BYTES    3810 ENTRIES   1 LOADS  16200.637 MS",
+        "ANIMROOT (ROOT)   X'00A50'  21600 BYTES    3816 ENTRIES   1 LOADS  16200.637 MS",
         "LOAD     -        X'0A000'  13912 BYTES       3 ENTRIES   1 LOADS     61.969 MS",
         "MAP      -        X'0D658'   4240 BYTES       1 ENTRIES   1 LOADS     51.314 MS",
         "SEQ      -        X'0A000'  16080 BYTES    1501 ENTRIES   1 LOADS     99.939 MS",
