@@ -167,6 +167,16 @@ std::vector<std::uint8_t> UpicArray::item_bytes() const {
     return {view.begin(), view.end()};
 }
 
+void UpicArray::move_item_to(std::uint32_t address) const {
+    const Entry called(*m_area, Group::array_io);
+    const std::uint32_t bytes = std::uint32_t{rows_used()} * upic_row_bytes;
+    charges::copy_out(*m_area, bytes);
+    emu::CoreStorage& core = m_area->storage();
+    const auto from = core.view(m_area->address(m_handle), bytes);
+    const std::vector<std::uint8_t> moving(from.begin(), from.end()); // the source may overlap
+    core.store_bytes(address, moving);
+}
+
 std::uint16_t UpicArray::header(int offset) const {
     return m_area->storage().load_u16(m_area->address(m_handle) +
                                       static_cast<std::uint32_t>(offset));

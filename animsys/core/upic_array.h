@@ -107,6 +107,9 @@ public:
     // that precedes a modification (R-S7) and the start of a computed frame. The move is
     // charged as ArrayArea::copy_profile.
     static UpicArray copy(ArrayArea& area, const UpicArray& source, const ArrayName& name);
+    // The library form (rows 1..NU) moved to `address` in core (an item being assembled there),
+    // charged as item_bytes's move out.
+    void move_item_to(std::uint32_t address) const;
     // R-S8: always refused.
     [[noreturn]] void delete_hinge(int row);
 

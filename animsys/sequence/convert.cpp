@@ -19,6 +19,8 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <optional>
+#include <span>
 
 namespace anim {
 
@@ -50,6 +52,40 @@ struct Kept {
     std::vector<ArrayHandle> trees; // the distinct trees, KIND X'03' nodes, NA = NU
     std::vector<int> uses;          // frames using each
     int temps = 0;
+};
+
+// The frame-set item assembled in the array area (a work array, *FSET): the directory, the
+// shared tree and each frame moved into it at the offsets the item has them, then checked and
+// filed from it. It outlives the frames it was assembled from (they are freed before filing).
+class ItemInCore {
+public:
+    explicit ItemInCore(ArrayArea& area) : m_area(area) {}
+    ~ItemInCore() {
+        if (m_handle) {
+            try {
+                m_area.free(*m_handle);
+            } catch (...) {
+                // freeing a live block does not fail; nothing to add to an error in flight
+            }
+        }
+    }
+    ItemInCore(const ItemInCore&) = delete;
+    ItemInCore& operator=(const ItemInCore&) = delete;
+
+    void make(std::uint32_t bytes) {
+        m_handle = m_area.allocate_work({.a = "*FSET", .b = "", .frame = 0}, bytes);
+        m_size = bytes;
+    }
+    std::uint32_t address(std::uint32_t offset) const { return m_area.address(*m_handle) + offset; }
+    std::span<const std::uint8_t> view() const {
+        return m_area.storage().view(m_area.address(*m_handle), m_size);
+    }
+    std::uint32_t size() const { return m_size; }
+
+private:
+    ArrayArea& m_area;
+    std::optional<ArrayHandle> m_handle;
+    std::uint32_t m_size = 0;
 };
 
 // A frame's tree as the item carries it (layouts.md section 6): the tree in pre-order from the
@@ -150,33 +186,42 @@ int tree_index(Kept& kept, const SpicArray& tree) {
     throw emu::InputError(who + (where.empty() ? "" : ", " + where) + ": " + why);
 }
 
-void append(Bytes& to, const Bytes& more) {
-    to.insert(to.end(), more.begin(), more.end());
-}
-
-// The item of section 6 from the kept frames. The shared tree is the one most frames use (the
-// earliest on a tie); the others' frames carry their own.
-Bytes assemble(Kept& kept, bool structured, int& own_trees) {
+// The item of section 6 from the kept frames, assembled in core. The shared tree is the one most
+// frames use (the earliest on a tie); the others' frames carry their own. First every frame's
+// length (its UPIC arrays found by name), then the item made, the directory stored into it, and
+// the trees and arrays moved in: each array by the array I/O routine's move (charged as
+// item_bytes is), the trees by the move loop, each frame's header word by an ST.
+void assemble(Kept& kept, bool structured, int& own_trees, ItemInCore& out) {
     ArrayArea& area = kept.area;
-    std::vector<Bytes> frames;
-    std::vector<std::uint32_t> lengths;
-    Bytes shared;
     std::size_t shared_at = 0;
+    std::uint32_t shared_bytes = 0;
     if (structured) {
         shared_at = static_cast<std::size_t>(std::max_element(kept.uses.begin(), kept.uses.end()) -
                                              kept.uses.begin());
-        shared = tree_bytes(area, kept.trees[shared_at]);
+        shared_bytes = static_cast<std::uint32_t>(tree_bytes(area, kept.trees[shared_at]).size());
     }
+    struct Frame {
+        std::vector<ArrayHandle> arrays; // in the item's order
+        std::size_t tree = 0;
+        bool own_tree = false;
+        std::uint32_t tree_bytes = 0;
+        std::uint32_t length = 0;
+    };
+    const auto upic_bytes = [&](ArrayHandle h) {
+        return std::uint32_t{UpicArray(area, h).rows_used()} * upic_row_bytes;
+    };
+    std::vector<Frame> frames;
+    std::vector<std::uint32_t> lengths;
     own_trees = 0;
-    std::vector<std::uint32_t> own_tree_bytes;
     for (std::size_t k = 0; k < kept.frames.size(); ++k) {
         const CompletedPicture& p = kept.frames[k];
-        Bytes f;
+        Frame f;
         if (!structured) {
-            f = UpicArray(area, p.parts.at(0).handle).item_bytes();
+            f.arrays.push_back(p.parts.at(0).handle);
+            f.length = upic_bytes(f.arrays[0]);
         } else {
-            const auto t = static_cast<std::size_t>(kept.tree_of[k]);
-            const Bytes tree = tree_bytes(area, kept.trees[t]);
+            f.tree = static_cast<std::size_t>(kept.tree_of[k]);
+            const Bytes tree = tree_bytes(area, kept.trees[f.tree]);
             std::vector<std::string> order; // the X'03' nodes in ascending row order
             for (std::size_t at = spic_row_bytes; at < tree.size(); at += spic_row_bytes) {
                 if (tree[at + 14] == static_cast<std::uint8_t>(SpicRowKind::frame_set)) {
@@ -189,13 +234,10 @@ Bytes assemble(Kept& kept, bool structured, int& own_trees) {
                                  std::to_string(p.parts.size()) + " UPIC arrays but its tree " +
                                  std::to_string(order.size()) + " UPIC nodes");
             }
-            f = {0, static_cast<std::uint8_t>(t == shared_at ? 0 : 1), 0, 0};
-            put_u16(f, 2, static_cast<std::uint16_t>(order.size()));
-            if (t != shared_at) {
-                append(f, tree);
-                own_tree_bytes.push_back(static_cast<std::uint32_t>(tree.size()));
-                ++own_trees;
-            }
+            f.own_tree = f.tree != shared_at;
+            f.tree_bytes = f.own_tree ? static_cast<std::uint32_t>(tree.size()) : 0;
+            own_trees += f.own_tree ? 1 : 0;
+            f.length = 4 + f.tree_bytes;
             for (const std::string& b : order) {
                 const PicturePart* part = seq::part_of(p, b);
                 charges::names_compared(
@@ -206,29 +248,51 @@ Bytes assemble(Kept& kept, bool structured, int& own_trees) {
                     throw ArrayError("frame " + std::to_string(k + 1) + " has no array for node " +
                                      b);
                 }
-                append(f, UpicArray(area, part->handle).item_bytes());
+                f.arrays.push_back(part->handle);
+                f.length += upic_bytes(part->handle);
             }
         }
-        lengths.push_back(static_cast<std::uint32_t>(f.size()));
+        lengths.push_back(f.length);
         frames.push_back(std::move(f));
     }
-    Bytes item = FrameSetDirectory::directory_bytes(
-        structured ? FrameSetKind::structured : FrameSetKind::unstructured,
-        static_cast<std::uint32_t>(shared.size()), lengths);
-    append(item, shared);
-    for (const Bytes& f : frames) {
-        append(item, f);
+    const Bytes directory = FrameSetDirectory::directory_bytes(
+        structured ? FrameSetKind::structured : FrameSetKind::unstructured, shared_bytes, lengths);
+    std::uint32_t total = static_cast<std::uint32_t>(directory.size()) + shared_bytes;
+    for (const std::uint32_t l : lengths) {
+        total += l;
     }
-    // The item is built in the output buffer. The arrays' moves out of the array area are
-    // charged by item_bytes; what is left is the shared tree moved in and each frame's header
-    // word stored (ST), with its own tree moved in when it has one.
-    emu::ChargedCore core(area.supervisor());
-    core.charge_move(static_cast<std::uint32_t>(shared.size()), true);
-    area.supervisor().charge(emu::Op::ST, frames.size());
-    for (const std::uint32_t tree : own_tree_bytes) {
-        core.charge_move(tree, true);
+    out.make(total);
+    emu::CoreStorage& core = area.storage();
+    emu::ChargedCore charged(area.supervisor());
+    core.store_bytes(out.address(0), directory);
+    std::uint32_t at = static_cast<std::uint32_t>(directory.size());
+    const auto move_tree = [&](ArrayHandle h, std::uint32_t bytes) {
+        core.store_bytes(out.address(at), core.view(area.address(h), bytes));
+        charged.charge_move(bytes, true);
+        at += bytes;
+    };
+    if (structured) {
+        move_tree(kept.trees[shared_at], shared_bytes);
     }
-    return item;
+    for (const Frame& f : frames) {
+        if (structured) {
+            const std::array<std::uint8_t, 4> word{
+                0, static_cast<std::uint8_t>(f.own_tree ? 1 : 0),
+                static_cast<std::uint8_t>(f.arrays.size() >> 8),
+                static_cast<std::uint8_t>(f.arrays.size() & 0xFFU)};
+            core.store_bytes(out.address(at), word);
+            area.supervisor().charge(emu::Op::ST);
+            at += 4;
+            if (f.own_tree) {
+                move_tree(kept.trees[f.tree], f.tree_bytes);
+            }
+        }
+        for (const ArrayHandle h : f.arrays) {
+            const UpicArray u(area, h);
+            u.move_item_to(out.address(at));
+            at += upic_bytes(h);
+        }
+    }
 }
 
 // The SPIC the chain's root primaries were made from, when they all name the same one.
@@ -392,7 +456,8 @@ void keep_frames(seq::State& state, const std::string& name, Kept& kept, std::st
 
 // The item of the frames, every frame computed and kept in core (in `kept`, which the caller
 // frees after the CPU time is taken) until it is assembled.
-Bytes frames_item(seq::State& state, Conversion& c, Kept& kept, const std::string& who) {
+void frames_item(seq::State& state, Conversion& c, Kept& kept, const std::string& who,
+                 ItemInCore& item) {
     ArrayArea& area = state.area;
     const std::string& name = c.frame_set;
     const std::uint32_t in_use = area.usage().in_use;
@@ -407,9 +472,8 @@ Bytes frames_item(seq::State& state, Conversion& c, Kept& kept, const std::strin
         c.core_peak = area.usage().in_use - in_use;
         c.structured = kept.tree_of.front() >= 0;
         c.frames = static_cast<int>(kept.frames.size());
-        Bytes item = assemble(kept, c.structured, c.own_trees);
-        charges::item_check(area.supervisor(), FrameSetDirectory::check_item(name, item));
-        return item;
+        assemble(kept, c.structured, c.own_trees, item);
+        charges::item_check(area.supervisor(), FrameSetDirectory::check_item(name, item.view()));
     } catch (const CoreFullError& e) {
         refuse(who, where, std::string("CORE FULL (") + e.what() + ")");
     } catch (const ArrayError& e) {
@@ -519,7 +583,7 @@ Conversion convert_to_primary(ArrayArea& area, Libraries& libraries, std::string
     const SequenceEntry old = checked_entry(sup, libraries, c, who);
 
     // Every frame into core (R-Q1's "potential pictures" made actual), the interpreter's way.
-    Bytes item;
+    ItemInCore item(area);
     SequenceEntry made;
     {
         seq::State state(area, libraries, method);
@@ -532,17 +596,18 @@ Conversion convert_to_primary(ArrayArea& area, Libraries& libraries, std::string
             refuse(who, "", e.what());
         }
         Kept kept(area);
-        item = frames_item(state, c, kept, who);
+        frames_item(state, c, kept, who, item);
         c.compute_cpu_ns = sup.cpu().total_ns() - cpu0;
         c.base_spic = base_spic_of(state, libraries);
         made = rewritten(c, old, *state.nodes[0]);
-        c.item_bytes = static_cast<std::uint32_t>(item.size());
-    } // the kept frames and what the interpreter read are freed here: core as it was
+        c.item_bytes = item.size();
+    } // the kept frames and what the interpreter read are freed here; the item stays
     // The converted entry made in core (a sequence table's rows) and filed from there.
     const std::vector<Bytes> rows = rows_made_in_core(area, made);
     const std::vector<ItemRef> held =
         held_references(libraries, old, ItemRef{IndexId::seq, c.sequence, ""});
-    file_conversion(libraries, c, item, rows);
+    // Filed from the item in core (the library's output buffer takes it from there).
+    file_conversion(libraries, c, Bytes(item.view().begin(), item.view().end()), rows);
     move_references(libraries, c, made, held);
     c.cpu_ns = sup.cpu().total_ns() - cpu0;
     c.elapsed_ns = sup.now() - t0;

@@ -176,8 +176,8 @@ TEST_F(ConvertTest, RQ4SssOfRunBecomesSpssWithTheSameFrames) {
     // table read from the libraries moved from the I/O buffer into its array: 2,488,250 ns.)
     const emu::Ticks check =
         18'000 + 19 * (11'500 + 9'000) + 13'000 + 16 * 6'500 + 19 * 16 * 30'250 + 2'109 * 22'000;
-    EXPECT_EQ(c.compute_cpu_ns, 5'574'112'420 + check);
-    EXPECT_EQ(c.cpu_ns, 5'625'140'420 + check);
+    EXPECT_EQ(c.compute_cpu_ns, 5'578'370'170 + check);
+    EXPECT_EQ(c.cpu_ns, 5'629'409'670 + check);
     EXPECT_EQ(c.elapsed_ns, 13'551'595'580);
     EXPECT_EQ(c.core_peak, 35'576U);
     EXPECT_NE(c.text().find("19 FRAMES, 0 WITH A TREE OF THEIR OWN"), std::string::npos)
