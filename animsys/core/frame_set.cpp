@@ -188,7 +188,9 @@ FrameSetDirectory FrameSetDirectory::load(ArrayArea& area, std::string_view name
     const ArrayHandle handle =
         area.allocate(ArrayKind::frame_set_directory, {.a = std::string(name), .b = "", .frame = 0},
                       directory, 4);
-    area.storage().store_bytes(area.address(handle), bytes);
+    // The directory's bytes come through the library's I/O buffer: the move into the array.
+    charges::copy_in(area, directory);
+    area.storage().store_bytes(area.address(handle), bytes.first(directory));
     area.set_flags(handle, flag_library_copy);
     return {area, handle};
 }

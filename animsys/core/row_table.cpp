@@ -186,6 +186,8 @@ ArrayHandle RowTable::store_item(ArrayArea& area, ArrayKind kind, const ArrayNam
     const int na = get_u16(bytes, 0);
     const ArrayHandle handle = area.allocate(
         kind, name, table_header_bytes + static_cast<std::uint32_t>(na) * width, width);
+    // The item's bytes come through the library's I/O buffer: the move into the new array.
+    charges::copy_in(area, static_cast<std::uint32_t>(bytes.size()));
     area.storage().store_bytes(area.address(handle), bytes);
     area.set_flags(handle, flag_library_copy);
     return handle;
