@@ -9,6 +9,7 @@
 #include "emulator/hfp/fortran_library.h"
 #include "emulator/hfp/real4.h"
 #include "tests/support/animsys_area.h"
+#include "tests/support/arm_figure.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -21,23 +22,7 @@ namespace {
 using emu::Operand;
 using emu::Real4;
 using test::Area;
-
-// The arm of picture_pose_test.cpp: UPARM's shoulder (pivot) at (1, 1), its elbow hinge at
-// (3, 1), two flesh points; LOARM, an end limb, attached at the elbow.
-SpicArray build_arm(ArrayArea& area) {
-    UpicArray up = UpicArray::create(area, "ARM", "UPARM", 2, 2);
-    up.set_point(2, {.x = 1.0, .y = 1.0, .intensity = 0});
-    up.add_hinge({.x = 3.0, .y = 1.0, .intensity = 0});
-    up.add_point({.x = 1.0, .y = 1.25, .intensity = 0});
-    up.add_point({.x = 3.0, .y = 1.25, .intensity = 1});
-    UpicArray lo = UpicArray::create(area, "ARM", "LOARM", 2, 1);
-    lo.add_point({.x = 0.0, .y = 0.125, .intensity = 0});
-    lo.add_point({.x = 1.5, .y = -0.125, .intensity = 1});
-    SpicArray arm = SpicArray::create(area, "ARM", 4);
-    arm.set_principal("UPARM");
-    EXPECT_EQ(spic_ops::attach(area, arm, 2, "LOARM", "", 3), 3);
-    return arm;
-}
+using test::build_arm;
 
 // The hand's unit: a bare account, so nothing the hand does reaches the machine.
 struct Hand {

@@ -8,6 +8,7 @@
 #include "animsys/picture/spic_ops.h"
 #include "animsys/picture/upic_ops.h"
 #include "tests/support/animsys_area.h"
+#include "tests/support/arm_figure.h"
 #include "tests/support/shipped_deck.h"
 
 #include <cmath>
@@ -23,27 +24,11 @@ namespace anim {
 namespace {
 
 using test::Area;
+using test::build_arm;
 using test::Bytes;
 
 bool has(const std::string& text, const std::string& part) {
     return text.find(part) != std::string::npos;
-}
-
-// The two-limb arm: UPARM (pivot, the shoulder, at (1, 1); hinge row 3, the elbow, at (3, 1))
-// and LOARM (an end limb drawn about (0, 0)), attached at the elbow, which moves it there.
-SpicArray build_arm(ArrayArea& area) {
-    UpicArray up = UpicArray::create(area, "ARM", "UPARM", 2, 2);
-    up.set_point(2, {.x = 1.0, .y = 1.0, .intensity = 0});
-    up.add_hinge({.x = 3.0, .y = 1.0, .intensity = 0});
-    up.add_point({.x = 1.0, .y = 1.25, .intensity = 0});
-    up.add_point({.x = 3.0, .y = 1.25, .intensity = 1});
-    UpicArray lo = UpicArray::create(area, "ARM", "LOARM", 2, 1);
-    lo.add_point({.x = 0.0, .y = 0.125, .intensity = 0});
-    lo.add_point({.x = 1.5, .y = -0.125, .intensity = 1});
-    SpicArray arm = SpicArray::create(area, "ARM", 4);
-    arm.set_principal("UPARM");
-    EXPECT_EQ(spic_ops::attach(area, arm, 2, "LOARM", "", 3), 3);
-    return arm;
 }
 
 // A table of `keys` key frames; rows given as name, free, values.
