@@ -152,3 +152,31 @@ TEST(PicturePoseHfp, RA1SinOfThirtyDegreesIsTheLibrarysShortValue) {
 
 } // namespace
 } // namespace anim
+
+namespace anim {
+namespace {
+
+// Issue 12: the pose's work values take core. While the frame is computed its work array
+// (*POSE) stands beside the frame's arrays, and it is gone afterwards: the array area's high
+// water is above what stays in use by exactly its block, 24 bytes of header and 4 SPIC rows of
+// 36 bytes (rows 0-3: the map and PHI of each) plus 7 points of 8 bytes (UPARM's 4 rows in use,
+// LOARM's 3), 200 bytes.
+TEST(PicturePoseHfp, RA1ThePosesWorkArrayCountsAgainstCore) {
+    Area t;
+    const SpicArray arm = build_arm(t.area);
+    AngleTable table = AngleTable::create(t.area, "TURN", 1, 1);
+    table.add_key_frame();
+    table.set_value(table.add_row("UPARM"), 1, 30.0);
+    const emu::CoreArea before = *t.area.supervisor().core_map().find("array area");
+    const FrameResult f = compute_frame(t.area, arm, table, 1, "TURNS");
+    const emu::CoreArea after = *t.area.supervisor().core_map().find("array area");
+    ASSERT_EQ(f.picture.parts.size(), 2U);
+    EXPECT_LT(before.high_water, after.high_water);
+    EXPECT_EQ(after.high_water - after.used, 24U + 4U * 36U + 7U * 8U);
+    for (const BlockInfo& b : t.area.blocks()) {
+        EXPECT_NE(b.kind, ArrayKind::work_area) << b.name; // freed when the routine returned
+    }
+}
+
+} // namespace
+} // namespace anim
