@@ -45,11 +45,14 @@ int play(Args args) {
                                                              .console_keyboard = {}});
     installation.disk(0).mount(dev::CkdImage::open(pack_path, dev::CkdImage::Access::read_only));
     emu::DatasetServices services(installation);
+    // The array area holds the directory's buffer and then the buffer the lists are read into,
+    // as in the main job; it outlives both.
+    anim::ArrayArea area(installation.supervisor());
     std::vector<anim::StoredLoad> loads;
     std::optional<anim::BufferLoads> stored;
     try {
         services.mount(0);
-        stored.emplace(services, 0, anim::BufferLoadsOpen::existing);
+        stored.emplace(area, services, 0, anim::BufferLoadsOpen::existing);
         loads = stored->loads_of(installation.supervisor(), name);
     } catch (const emu::InputError& e) {
         std::cerr << "m44 play: " << where << e.what() << "\n";
@@ -75,7 +78,6 @@ int play(Args args) {
         })->bytes;
     // The buffer the lists are read into: an array of the array area, as the main job's
     // display buffer is.
-    anim::ArrayArea area(installation.supervisor());
     const anim::ArrayHandle buffer = area.allocate(
         anim::ArrayKind::io_buffer, {.a = "*G2250", .b = "", .frame = 0}, (longest + 7) / 8 * 8, 2);
     emu::graphics::DisplayLibrary graphics(installation.supervisor(),

@@ -22,23 +22,16 @@ std::uint16_t h_at(std::span<const std::uint8_t> b, std::size_t at) {
 std::uint32_t f_at(std::span<const std::uint8_t> b, std::size_t at) {
     return std::uint32_t{h_at(b, at)} << 16 | h_at(b, at + 2);
 }
-void put_h_at(std::span<std::uint8_t> b, std::size_t at, std::uint16_t v) {
-    b[at] = static_cast<std::uint8_t>(v >> 8);
-    b[at + 1] = static_cast<std::uint8_t>(v);
-}
-void put_f_at(std::span<std::uint8_t> b, std::size_t at, std::uint32_t v) {
-    put_h_at(b, at, static_cast<std::uint16_t>(v >> 16));
-    put_h_at(b, at + 2, static_cast<std::uint16_t>(v));
+// The directory block's bytes as the write's channel program takes them from the buffer in
+// core (the dataset services move them through the drive's track buffer).
+emu::dasd::Bytes bytes_at(const emu::CoreStorage& storage, std::uint32_t address) {
+    const auto image = storage.view(address, block_bytes);
+    return {image.begin(), image.end()};
 }
 
-emu::dasd::Bytes empty_directory() {
-    emu::dasd::Bytes block(block_bytes, 0);
-    std::copy(directory_name.begin(), directory_name.end(), block.begin());
-    return block;
-}
-
-// The instructions of the directory work, charged by hand because the directory block is the
-// program's buffer of host bytes (docs/cost-model.md, "Charged by hand"). A header checked: C
+// The instructions of the directory work, charged by hand (docs/cost-model.md, "Charged by
+// hand"): the fields are read and stored in the buffer in core uncharged, and these profiles are
+// what the program executes on them, as before the buffer was in core. A header checked: C
 // and CH of *BLDIR with their BCs, LH of the count, L of the chain field, CH of the count
 // against 219 and its BC.
 constexpr std::array<emu::OpCount, 6> header_profile{emu::OpCount{emu::Op::C, 1},
@@ -97,8 +90,10 @@ std::string Playback::text() const {
     return out;
 }
 
-BufferLoads::BufferLoads(emu::DatasetServices& services, int drive, BufferLoadsOpen how)
-    : m_services(services) {
+BufferLoads::BufferLoads(ArrayArea& area, emu::DatasetServices& services, int drive,
+                         BufferLoadsOpen how)
+    : m_area(area), m_core(area.supervisor()), m_services(services) {
+    const Entry called(area, Group::display);
     const std::string dsname(buffer_loads_dsname);
     try {
         m_handle = services.open(dsname);
@@ -119,35 +114,61 @@ BufferLoads::BufferLoads(emu::DatasetServices& services, int drive, BufferLoadsO
         m_handle = services.open(dsname);
     }
     try {
-        if (m_services.blocks(m_handle) == 0) {
-            if (how == BufferLoadsOpen::existing) {
-                throw emu::InputError(dsname +
-                                      " is empty: it has no directory of stored buffer loads");
-            }
-            m_last_directory = empty_directory();
-            m_services.append_block(m_handle, m_last_directory);
+        const bool empty = m_services.blocks(m_handle) == 0;
+        if (empty && how == BufferLoadsOpen::existing) {
+            throw emu::InputError(dsname + " is empty: it has no directory of stored buffer loads");
+        }
+        m_buffer = area.allocate(ArrayKind::io_buffer, {.a = "*BLDIR", .b = "", .frame = 0},
+                                 block_bytes, buffer_load_entry_bytes);
+        if (empty) {
+            start_directory_block(false); // the array came cleared
+            m_services.append_block(m_handle, bytes_at(area.storage(), buffer()));
+            m_holds_last = true;
             return;
         }
         // The chain to its last block, the one new entries go into.
         read_directory(nullptr);
     } catch (...) {
+        if (m_area.live(m_buffer)) {
+            m_area.free(m_buffer);
+        }
         m_services.close(m_handle);
         throw;
     }
 }
 
 BufferLoads::~BufferLoads() {
+    try {
+        m_area.free(m_buffer);
+    } catch (...) {
+        // freeing a live block does not fail; the dataset is closed regardless
+    }
     m_services.close(m_handle);
 }
 
-emu::dasd::Bytes BufferLoads::read_directory_block(std::uint32_t block, std::uint32_t number) {
+void BufferLoads::start_directory_block(bool clear) {
+    if (clear) {
+        m_core.fill(buffer(), block_bytes, 0);
+    }
+    // *BLDIR: ST of its first four bytes, STH of the last two; the count and chain are 0.
+    m_core.store_u32(buffer(), f_at(directory_name, 0));
+    m_core.store_u16(buffer() + 4, h_at(directory_name, 4));
+}
+
+void BufferLoads::write_directory_block(std::uint32_t block) {
+    m_services.write_block(m_handle, block, bytes_at(m_area.storage(), buffer()));
+}
+
+void BufferLoads::read_directory_block(std::uint32_t block, std::uint32_t number) {
     const std::string where = std::string(buffer_loads_dsname) + " block " + std::to_string(block);
     if (block >= m_services.blocks(m_handle)) {
         throw emu::InputError(where + " (directory block " + std::to_string(number + 1) +
                               "): past the dataset's " +
                               std::to_string(m_services.blocks(m_handle)) + " blocks");
     }
-    emu::dasd::Bytes bytes = m_services.read_block(m_handle, block);
+    m_holds_last = false;
+    (void)m_services.read_into(m_handle, block, block_bytes, buffer());
+    const auto bytes = m_area.storage().view(buffer(), block_bytes);
     if (!std::equal(directory_name.begin(), directory_name.end(), bytes.begin())) {
         throw emu::InputError(where + ": not a directory of stored buffer loads (its first six "
                                       "bytes are not *BLDIR)");
@@ -157,7 +178,6 @@ emu::dasd::Bytes BufferLoads::read_directory_block(std::uint32_t block, std::uin
         throw emu::InputError(where + ": entry count " + std::to_string(n) + " is past the " +
                               std::to_string(buffer_load_entries_per_block) + " a block holds");
     }
-    return bytes;
 }
 
 std::vector<StoredLoad> BufferLoads::read_directory(emu::Supervisor* supervisor) {
@@ -169,14 +189,16 @@ std::vector<StoredLoad> BufferLoads::read_directory(emu::Supervisor* supervisor)
             throw emu::InputError(std::string(buffer_loads_dsname) +
                                   ": the directory's chain does not end (a loop)");
         }
-        emu::dasd::Bytes bytes = read_directory_block(block, number);
+        read_directory_block(block, number);
         if (supervisor != nullptr) {
             supervisor->charge(header_profile);
         }
+        // The block as the channel put it in the buffer; nothing in between moves the array.
+        const auto bytes = m_area.storage().view(buffer(), block_bytes);
         const std::uint16_t n = h_at(bytes, 6);
         for (std::uint32_t i = 0; i < n; ++i) {
             const std::size_t at = buffer_load_entry_bytes * (i + 1);
-            const auto entry = std::span<const std::uint8_t>(bytes).subspan(at, 16);
+            const auto entry = bytes.subspan(at, 16);
             const std::string where = std::string(buffer_loads_dsname) + " block " +
                                       std::to_string(block) + " entry " + std::to_string(i + 1);
             StoredLoad load{.sequence = c6_text(entry.first(6)),
@@ -200,7 +222,7 @@ std::vector<StoredLoad> BufferLoads::read_directory(emu::Supervisor* supervisor)
         }
         const std::uint32_t next = f_at(bytes, 8);
         if (next == 0) {
-            m_last_directory = std::move(bytes);
+            m_holds_last = true;
             m_last_directory_block = block;
             m_last_directory_number = number;
             return out;
@@ -263,28 +285,40 @@ void BufferLoads::record(emu::Supervisor& supervisor, std::uint32_t address, std
         blocks.push_back(std::move(block));
     }
     const std::uint32_t first = m_services.append_blocks(m_handle, blocks);
+    if (!m_holds_last) {
+        // A chain walk failed part way: the last block read back first.
+        read_directory_block(m_last_directory_block, m_last_directory_number);
+    }
     // Then the entry: in the last directory block while it has room, else in a new directory
-    // block written first and chained from the last after it.
-    const std::uint16_t n = h_at(m_last_directory, 6);
+    // block. The new block is made in the same buffer and appended first (the full block is on
+    // the pack as written after its last entry); the full block is then read back, chained to
+    // it and rewritten, and the new block read back in as the one entries now go into.
+    const std::uint16_t n = m_area.storage().load_u16(buffer() + 6);
     const bool full = n == buffer_load_entries_per_block;
-    emu::dasd::Bytes fresh = full ? empty_directory() : emu::dasd::Bytes{};
-    emu::dasd::Bytes& into = full ? fresh : m_last_directory;
+    if (full) {
+        start_directory_block(true);
+    }
     const std::uint16_t slot = full ? 0 : n;
-    const std::size_t at = buffer_load_entry_bytes * (slot + 1U);
-    std::copy(c6.begin(), c6.end(), into.begin() + static_cast<std::ptrdiff_t>(at));
-    put_h_at(into, at + 6, frame);
-    put_f_at(into, at + 8, first);
-    put_f_at(into, at + 12, bytes);
-    put_h_at(into, 6, static_cast<std::uint16_t>(slot + 1));
+    const std::uint32_t at = buffer() + buffer_load_entry_bytes * (slot + 1U);
+    emu::CoreStorage& core = m_area.storage();
+    core.store_bytes(at, c6);
+    core.store_u16(at + 6, frame);
+    core.store_u32(at + 8, first);
+    core.store_u32(at + 12, bytes);
+    core.store_u16(buffer() + 6, static_cast<std::uint16_t>(slot + 1));
     supervisor.charge(entry_store_profile);
     if (!full) {
-        m_services.write_block(m_handle, m_last_directory_block, m_last_directory);
+        write_directory_block(m_last_directory_block);
         return;
     }
-    const std::uint32_t block = m_services.append_block(m_handle, fresh);
-    put_f_at(m_last_directory, 8, block);
-    m_services.write_block(m_handle, m_last_directory_block, m_last_directory);
-    m_last_directory = std::move(fresh);
+    const std::uint32_t block =
+        m_services.append_block(m_handle, bytes_at(m_area.storage(), buffer()));
+    m_holds_last = false;
+    (void)m_services.read_into(m_handle, m_last_directory_block, block_bytes, buffer());
+    m_core.store_u32(buffer() + 8, block); // ST of the chain field
+    write_directory_block(m_last_directory_block);
+    (void)m_services.read_into(m_handle, block, block_bytes, buffer());
+    m_holds_last = true;
     m_last_directory_block = block;
     ++m_last_directory_number;
 }

@@ -15,6 +15,7 @@
 #include "animsys/core/array_area.h"
 #include "emulator/datasets/dataset_services.h"
 #include "emulator/graphics/display_library.h"
+#include "emulator/supervisor/charged_core.h"
 
 #include <array>
 #include <functional>
@@ -67,8 +68,10 @@ class BufferLoads {
 public:
     // ANIM.BUFLOADS on the pack of drive n. create: allocated (10 tracks, 10 more at a time)
     // with an empty directory when the pack has none. existing: emu::InputError when the pack
-    // has no ANIM.BUFLOADS; either way, emu::InputError when block 0 is not a directory.
-    BufferLoads(emu::DatasetServices& services, int drive,
+    // has no ANIM.BUFLOADS; either way, emu::InputError when block 0 is not a directory. The
+    // directory buffer (*BLDIR, below) is an array of `area` while the object lives, so one
+    // BufferLoads at a time is open on an area (a second is an ArrayError naming *BLDIR).
+    BufferLoads(ArrayArea& area, emu::DatasetServices& services, int drive,
                 BufferLoadsOpen how = BufferLoadsOpen::create);
     ~BufferLoads();
     BufferLoads(const BufferLoads&) = delete;
@@ -100,16 +103,33 @@ public:
     // Entries in the directory, as the pack has it (uncharged: for reports and tests).
     std::size_t size();
     std::uint32_t directory_blocks() const { return m_last_directory_number + 1; }
+    // The directory buffer in the array area: the block the chain was last read into, and
+    // after a walk of the whole chain or a record, the last directory block as on the pack.
+    ArrayHandle directory_buffer() const { return m_buffer; }
+    std::uint32_t last_directory_block() const { return m_last_directory_block; }
 
 private:
     std::vector<StoredLoad> read_directory(emu::Supervisor* supervisor);
-    emu::dasd::Bytes read_directory_block(std::uint32_t block, std::uint32_t expected_next);
+    void read_directory_block(std::uint32_t block, std::uint32_t number);
+    void start_directory_block(bool clear);
+    void write_directory_block(std::uint32_t block);
+    // The buffer's first byte, taken afresh at each use: an allocation may move the array.
+    std::uint32_t buffer() const { return m_area.address(m_buffer); }
 
+    ArrayArea& m_area;
+    emu::ChargedCore m_core;
     emu::DatasetServices& m_services;
     emu::DatasetHandle m_handle{};
-    // The program's buffer of the last directory block (the one new entries go into), written
-    // to the pack after every entry; the pack is the directory, this block is its copy in hand.
-    emu::dasd::Bytes m_last_directory;
+    // The program's buffer of the directory (KIND X'0E', *BLDIR, 3520 bytes), read into and
+    // written from by channel program. In the array area rather than the resident region: it
+    // is needed only while stored loads are recorded or played (the PLAY pass, `m44 play`),
+    // as the 2250's buffer *G2250 beside it, so the core budget gives it back afterwards
+    // instead of holding 3,520 bytes of the resident region for the whole job (the libraries'
+    // index buffer, by contrast, serves every pass).
+    ArrayHandle m_buffer{};
+    // Whether the buffer holds the last directory block (a chain walk that failed part way
+    // leaves another block in it).
+    bool m_holds_last = false;
     std::uint32_t m_last_directory_block = 0;
     std::uint32_t m_last_directory_number = 0; // 0 = block 0, the first
 };

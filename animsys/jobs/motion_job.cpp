@@ -212,7 +212,7 @@ void play_pass(const MotionRun& run) {
         emu::graphics::DisplayLibrary graphics(s, run.m.addresses().display,
                                                run.m.display_instrument());
         PictureDisplay display(run.area, graphics);
-        BufferLoads loads(run.services, 0);
+        BufferLoads loads(run.area, run.services, 0);
         show_pictures(run, display);
         show_sequences(run, display, loads);
         // R-V3: the buffer loads played from the pack at 24 a second.

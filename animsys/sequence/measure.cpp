@@ -9,7 +9,7 @@
 #include "animsys/sequence/sequence_frames.h"
 #include "emulator/core/error.h"
 
-#include <map>
+#include <algorithm>
 #include <string>
 
 namespace anim {
@@ -41,6 +41,58 @@ Real4 difference(emu::Supervisor& supervisor, emu::Fpu& fpu, Real4 a, Real4 b) {
     return fpu.store(d);
 }
 
+// The measure's work values in a work array of the array area (*MEAS, KIND X'0F'): for each
+// UPIC node of the base SPIC in tree order, REST (its skeleton angle in the base) and PHI (its
+// angle in the frame against REST), E each; then PX and PY, the pivot where the last column
+// left it. Made after the table (so that freeing it leaves no hole in front of the result),
+// freed on every path. The stores are the STEs the unit has already charged; the loads are
+// the RX operands of the statements that use them. Addresses are taken afresh at each access:
+// the frames' arrays are allocated while it lives, and an allocation may compact the area.
+class MeasureWork {
+public:
+    static constexpr std::uint32_t node_bytes = 8;
+
+    MeasureWork(ArrayArea& area, std::size_t nodes)
+        : m_area(area),
+          m_handle(area.allocate_work({.a = "*MEAS", .b = "", .frame = 0},
+                                      static_cast<std::uint32_t>(node_bytes * nodes + 8))),
+          m_pivot_at(static_cast<std::uint32_t>(node_bytes * nodes)) {}
+    ~MeasureWork() {
+        try {
+            m_area.free(m_handle);
+        } catch (...) {
+            // freeing a live block does not fail; nothing to add to an error in flight
+        }
+    }
+    MeasureWork(const MeasureWork&) = delete;
+    MeasureWork& operator=(const MeasureWork&) = delete;
+
+    void set_rest(std::size_t k, Real4 v) { put(node(k), v); }
+    Real4 rest(std::size_t k) const { return get(node(k)); }
+    void set_phi(std::size_t k, Real4 v) { put(node(k) + 4, v); }
+    Real4 phi(std::size_t k) const { return get(node(k) + 4); }
+    void set_pivot(Real4 x, Real4 y) {
+        put(pivot(), x);
+        put(pivot() + 4, y);
+    }
+    Real4 px() const { return get(pivot()); }
+    Real4 py() const { return get(pivot() + 4); }
+
+private:
+    std::uint32_t node(std::size_t k) const {
+        return m_area.address(m_handle) + node_bytes * static_cast<std::uint32_t>(k);
+    }
+    std::uint32_t pivot() const { return m_area.address(m_handle) + m_pivot_at; }
+    void put(std::uint32_t address, Real4 v) { m_area.storage().store_u32(address, v.to_bits()); }
+    Real4 get(std::uint32_t address) const {
+        return Real4::from_bits(m_area.storage().load_u32(address));
+    }
+
+    ArrayArea& m_area;
+    ArrayHandle m_handle;
+    std::uint32_t m_pivot_at;
+};
+
 } // namespace
 
 AngleTable measure_angle_table(ArrayArea& area, Libraries& libraries, std::string_view sequence,
@@ -58,17 +110,18 @@ AngleTable measure_angle_table(ArrayArea& area, Libraries& libraries, std::strin
     geometry::ShortMath math(supervisor);
     emu::Fpu& fpu = math.fpu();
     std::vector<SpicNode> nodes;
-    std::map<int, Real4> rest;
     for (const SpicNode& n : base.nodes()) {
         if (n.kind == SpicRowKind::upic) {
             nodes.push_back(n);
-            rest[n.row] =
-                geometry::given(upic_ops::skeleton_angle(spic_ops::node_upic(area, base, n.row)),
-                                "a skeleton angle");
         }
     }
-    const UpicArray::PointE p0 =
-        spic_ops::node_upic(area, base, SpicArray::principal_row).point_e(UpicArray::pivot_row);
+    // A node's place in the work array (tree order, so an owner comes before its sons).
+    auto slot = [&nodes](int row) {
+        return static_cast<std::size_t>(
+            std::find_if(nodes.begin(), nodes.end(),
+                         [row](const SpicNode& n) { return n.row == row; }) -
+            nodes.begin());
+    };
     auto is_free = [&](const std::string& b) {
         if (!states) {
             return false;
@@ -79,18 +132,25 @@ AngleTable measure_angle_table(ArrayArea& area, Libraries& libraries, std::strin
     AngleTable table = AngleTable::create(area, table_name, static_cast<int>(nodes.size()) + 2,
                                           static_cast<int>(columns.size()));
     try {
+        MeasureWork w(area, nodes.size());
+        for (std::size_t k = 0; k < nodes.size(); ++k) {
+            w.set_rest(k, geometry::given(upic_ops::skeleton_angle(
+                                              spic_ops::node_upic(area, base, nodes[k].row)),
+                                          "a skeleton angle"));
+        }
+        const UpicArray::PointE p0 =
+            spic_ops::node_upic(area, base, SpicArray::principal_row).point_e(UpicArray::pivot_row);
+        w.set_pivot(p0.x, p0.y);
         for (const SpicNode& n : nodes) {
             (void)table.add_row(n.name, is_free(n.name));
         }
         const int xrow = table.add_row("XAXIS");
         const int yrow = table.add_row("YAXIS");
-        Real4 px = p0.x;
-        Real4 py = p0.y;
         for (std::size_t c = 0; c < columns.size(); ++c) {
             const int key = table.add_key_frame();
             SequenceFrame f = seq.frame(columns[c], "ZQMEAS");
-            std::map<int, Real4> phi;
-            for (const SpicNode& n : nodes) {
+            for (std::size_t k = 0; k < nodes.size(); ++k) {
+                const SpicNode& n = nodes[k];
                 const PicturePart* part = nullptr;
                 for (const PicturePart& p : f.picture.parts) {
                     part = p.b == n.name ? &p : part;
@@ -110,24 +170,28 @@ AngleTable measure_angle_table(ArrayArea& area, Libraries& libraries, std::strin
                 const UpicArray u(area, part->handle);
                 const Real4 angle =
                     geometry::given(upic_ops::skeleton_angle(u), "a skeleton angle");
-                phi[n.row] = difference(supervisor, fpu, angle, rest[n.row]);
-                Real4 own = phi[n.row];
+                w.set_phi(k, difference(supervisor, fpu, angle, w.rest(k)));
+                Real4 own = w.phi(k);
                 if (n.row != SpicArray::principal_row) {
                     const int owner = spic_ops::hinge_owner(base, n.row);
                     if (!is_free(base.node(owner).name)) {
-                        own = difference(supervisor, fpu, phi[n.row], phi[owner]);
+                        // An owner that is not measured (a frame-set node) counts as 0.
+                        const std::size_t o = slot(owner);
+                        own = difference(supervisor, fpu, w.phi(k),
+                                         o < nodes.size() ? w.phi(o) : Real4{});
                     }
                 }
                 table.set_value_e(table.find(n.name), key, own);
                 if (n.row == SpicArray::principal_row) {
                     // The pivot's move since the last column: LE ; SE ; STE for X and Y.
                     const UpicArray::PointE p = u.point_e(UpicArray::pivot_row);
-                    table.set_value_e(xrow, key,
-                                      fpu.store(fpu.subtract(fpu.load(p.x), px, Operand::storage)));
-                    table.set_value_e(yrow, key,
-                                      fpu.store(fpu.subtract(fpu.load(p.y), py, Operand::storage)));
-                    px = p.x;
-                    py = p.y;
+                    table.set_value_e(
+                        xrow, key,
+                        fpu.store(fpu.subtract(fpu.load(p.x), w.px(), Operand::storage)));
+                    table.set_value_e(
+                        yrow, key,
+                        fpu.store(fpu.subtract(fpu.load(p.y), w.py(), Operand::storage)));
+                    w.set_pivot(p.x, p.y);
                 }
             }
             free_picture(area, f.picture);

@@ -81,7 +81,8 @@ expect("the first working size and its loads" "${first_loads}" "23040;0;1;1;1;1;
 expect("the largest size and its loads" "${last_loads}" "55808;0;1;1;1;1;0;0;1;5")
 
 # Core for arrays is the rest of the 262144 bytes after the 40960-byte resident region and the
-# overlay area, at every area; the job never has more than the same 41120 bytes of arrays.
+# overlay area, at every area; the job never has more than the same 44664 bytes of arrays (at the
+# FMT12 grid of the PLAY pass, ANIM.BUFLOADS's directory buffer *BLDIR, 24 + 3520, among them).
 set(expected_area 23040)
 foreach(i RANGE 1 17)
   list(GET rows ${i} row)
@@ -92,7 +93,7 @@ foreach(i RANGE 1 17)
   math(EXPR want_arrays "262144 - 40960 - ${area}")
   expect("row ${i}'s area" "${area}" "${expected_area}")
   expect("core for arrays at ${area}" "${arrays}" "${want_arrays}")
-  expect("arrays at most at ${area}" "${high_water}" 41120)
+  expect("arrays at most at ${area}" "${high_water}" 44664)
   math(EXPR expected_area "${expected_area} + 2048")
 endforeach()
 

@@ -4,6 +4,11 @@
 # (The binary-deck loader's CCWs are sized by the largest segment, the root, not by the area, so
 # a larger area takes nothing from the resident region.) The job's 211239.927 ms: the LOAD job's
 # own checks and builds charged (issue 12, 37.9 ms more CPU) move it on by one 2314 turn, 25 ms.
+# Then 214590.920 ms: the busiest core map lists ANIM.BUFLOADS's directory buffer *BLDIR (in the
+# array area while the PLAY pass records, 3544 bytes more at most), so the printing has one more
+# line on the 1403 and takes 57.285 ms longer; the PLAY pass's extra CPU (its chain walks step
+# over *BLDIR) is absorbed by its waits for the 24-a-second clock, but FILM's segment read
+# starts elsewhere in the pack's turn: 4.995 ms sooner (389.866 to 384.871 ms of loads).
 # -DM44=path of m44, -DWORK=a scratch directory.
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
@@ -30,7 +35,7 @@ foreach(i RANGE 1 6)
   list(GET rows ${i} row)
   string(REGEX MATCHALL "[^ ]+" fields "${row}")
   string(JOIN " " got ${fields})
-  if(NOT got STREQUAL "${area} 0 1 1 1 1 1 0 1 6 389.866 214533.635 ${arrays} 41120")
+  if(NOT got STREQUAL "${area} 0 1 1 1 1 1 0 1 6 384.871 214590.920 ${arrays} 44664")
     message(FATAL_ERROR "the row at ${area}: '${row}'")
   endif()
   math(EXPR area "${area} + 8192")

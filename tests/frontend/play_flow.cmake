@@ -28,13 +28,15 @@ m44_run(0 out err play "${pack}" RUN)
 string(REGEX MATCH "^[^\n]*\n[^\n]*\n[^\n]*\n[^\n]*\n" head "${out}")
 # RUN's 21 frames of 350 bytes, each read by channel program and loaded into the 2250, all on
 # time: the blocks lie six to a rotation's worth of reads, so frames 1, 7, 13 and 19 wait longest.
+# (The display buffer's allocation walks past the directory buffer *BLDIR, 20,750 ns of name
+# search and first fit, so the first read starts later and the disk has less far to turn.)
 string(CONCAT want_run "${pack}: RUN, 21 stored buffer loads, none computed\n"
   "PLAYED FROM THE PACK (ANIM.BUFLOADS) AT 24 A SECOND:\n"
-  "  21 BUFFER LOADS, 21 ON TIME; SLOWEST READ AND LOAD 36.290 MS (A FRAME HAS 41.667); "
+  "  21 BUFFER LOADS, 21 ON TIME; SLOWEST READ AND LOAD 36.269 MS (A FRAME HAS 41.667); "
   "24.000 FRAMES A SECOND ACHIEVED\n"
-  "  RUN FRAME 1        350 BYTES  READ   35.875 MS  LOAD   0.414 MS  ON TIME\n")
+  "  RUN FRAME 1        350 BYTES  READ   35.855 MS  LOAD   0.414 MS  ON TIME\n")
 expect_text("m44 play RUN" "${head}" "${want_run}")
-string(FIND "${out}" "  RUN FRAME 7        350 BYTES  READ   35.875 MS  LOAD   0.414 MS  ON TIME\n" seventh)
+string(FIND "${out}" "  RUN FRAME 7        350 BYTES  READ   35.855 MS  LOAD   0.414 MS  ON TIME\n" seventh)
 if(seventh EQUAL -1)
   message(FATAL_ERROR "m44 play RUN: frame 7 does not wait as frame 1 does:\n${out}")
 endif()

@@ -43,7 +43,7 @@ struct Rig {
 // it was shown, and each frame is timed against its 24th of a second.
 TEST(BufferLoads, RV2RV3TheListsPlayedBackAreTheListsShown) {
     Rig t;
-    BufferLoads loads(t.services, 0);
+    BufferLoads loads(t.area, t.services, 0);
     const ArrayHandle a = t.line("A", -2.0, -2.0, 2.0, 2.0);
     const ArrayHandle b = t.line("B", -3.0, 1.0, 3.0, -1.0);
     const PictureReport ra = t.display.show(Picture{.name = "A", .upics = {a}});
@@ -84,7 +84,7 @@ TEST(BufferLoads, RV2TheDirectoryIsOnThePackByteForByte) {
     Rig t;
     const ArrayHandle a = t.line("A", -2.0, -2.0, 2.0, 2.0);
     {
-        BufferLoads loads(t.services, 0);
+        BufferLoads loads(t.area, t.services, 0);
         const PictureReport r = t.display.show(Picture{.name = "A", .upics = {a}});
         for (std::uint16_t k = 1; k <= 3; ++k) {
             loads.record(t.supervisor, t.area.address(t.display.buffer()), r.buffer_bytes,
@@ -108,7 +108,7 @@ TEST(BufferLoads, RV2TheDirectoryIsOnThePackByteForByte) {
     EXPECT_TRUE(
         std::all_of(block.begin() + 64, block.end(), [](std::uint8_t b) { return b == 0; }));
 
-    BufferLoads later(t.services, 0, BufferLoadsOpen::existing);
+    BufferLoads later(t.area, t.services, 0, BufferLoadsOpen::existing);
     // size() reads the directory uncharged: what it costs is the I/O's own supervisor path.
     emu::Ticks before = t.supervisor.cpu().total_ns();
     EXPECT_EQ(later.size(), 3U);
@@ -134,13 +134,25 @@ TEST(BufferLoads, RV2TheDirectoryIsOnThePackByteForByte) {
 TEST(BufferLoads, AFullDirectoryBlockIsChainedToTheNext) {
     Rig t;
     const ArrayHandle a = t.line("A", -2.0, -2.0, 2.0, 2.0);
-    BufferLoads loads(t.services, 0);
-    const PictureReport r = t.display.show(Picture{.name = "A", .upics = {a}});
-    for (std::uint16_t k = 1; k <= 221; ++k) {
-        loads.record(t.supervisor, t.area.address(t.display.buffer()), r.buffer_bytes, "RUN", k);
+    {
+        BufferLoads loads(t.area, t.services, 0);
+        const PictureReport r = t.display.show(Picture{.name = "A", .upics = {a}});
+        for (std::uint16_t k = 1; k <= 221; ++k) {
+            loads.record(t.supervisor, t.area.address(t.display.buffer()), r.buffer_bytes, "RUN",
+                         k);
+        }
+        EXPECT_EQ(loads.directory_blocks(), 2U);
+        // The buffer in core holds the new last block, as the pack has it.
+        EXPECT_EQ(loads.last_directory_block(), 221U);
+        const emu::DatasetHandle h = t.services.open(std::string(buffer_loads_dsname));
+        const emu::dasd::Bytes last = t.services.read_block(h, 221);
+        t.services.close(h);
+        const auto core = t.area.storage().view(t.area.address(loads.directory_buffer()), 3520);
+        EXPECT_TRUE(std::equal(last.begin(), last.end(), core.begin()));
+        EXPECT_EQ(last[7], 2); // RUN frames 220 and 221
     }
-    EXPECT_EQ(loads.directory_blocks(), 2U);
-    BufferLoads later(t.services, 0, BufferLoadsOpen::existing);
+    // One ANIM.BUFLOADS open at a time: the later job's, after this one's is closed.
+    BufferLoads later(t.area, t.services, 0, BufferLoadsOpen::existing);
     const std::vector<StoredLoad> run = later.loads_of(t.supervisor, "RUN");
     ASSERT_EQ(run.size(), 221U);
     EXPECT_EQ(run[219].frame, 220);
@@ -153,12 +165,71 @@ TEST(BufferLoads, AFullDirectoryBlockIsChainedToTheNext) {
     EXPECT_EQ(first[11], 221); // the chain: block 221
 }
 
+// Issue 12: the directory block being filled is a buffer in the array area (*BLDIR, KIND
+// X'0E', 3520 bytes after its 24-byte header), not host bytes: after each entry its bytes are
+// block 0 of ANIM.BUFLOADS as the pack holds it, and it counts in the core map's array area
+// while the dataset is open; closing gives the core back.
+TEST(BufferLoads, Issue12TheLastDirectoryBlockIsABufferInTheArrayArea) {
+    Rig t;
+    const ArrayHandle a = t.line("A", -2.0, -2.0, 2.0, 2.0);
+    const PictureReport r = t.display.show(Picture{.name = "A", .upics = {a}});
+    const AreaUsage before = t.area.usage();
+    auto array_area_used = [&t] {
+        for (const emu::CoreArea& c : t.supervisor.core_map().by_address()) {
+            if (c.origin == t.area.origin()) {
+                return c.used;
+            }
+        }
+        return std::uint32_t{0};
+    };
+    EXPECT_EQ(array_area_used(), before.in_use);
+    {
+        BufferLoads loads(t.area, t.services, 0);
+        const ArrayHandle buffer = loads.directory_buffer();
+        ASSERT_TRUE(t.area.live(buffer));
+        EXPECT_EQ(t.area.kind(buffer), ArrayKind::io_buffer);
+        EXPECT_EQ(t.area.name(buffer), "*BLDIR");
+        EXPECT_EQ(t.area.capacity(buffer), 3520U);
+        EXPECT_EQ(t.area.usage().in_use, before.in_use + 3544);
+        EXPECT_EQ(t.area.usage().arrays, before.arrays + 1);
+        EXPECT_EQ(array_area_used(), before.in_use + 3544);
+        EXPECT_NE(t.area.core_map_text().find("*BLDIR"), std::string::npos)
+            << t.area.core_map_text();
+        for (std::uint16_t k = 1; k <= 2; ++k) {
+            loads.record(t.supervisor, t.area.address(t.display.buffer()), r.buffer_bytes, "RUN",
+                         k);
+            const emu::DatasetHandle h = t.services.open(std::string(buffer_loads_dsname));
+            const emu::dasd::Bytes block = t.services.read_block(h, 0);
+            t.services.close(h);
+            const auto core = t.area.storage().view(t.area.address(buffer), 3520);
+            EXPECT_TRUE(std::equal(block.begin(), block.end(), core.begin())) << "after " << k;
+            EXPECT_EQ(core[7], k);                     // the count
+            EXPECT_EQ(core[16 + 16 * (k - 1) + 7], k); // the entry's FRAME
+        }
+        EXPECT_EQ(loads.last_directory_block(), 0U);
+    }
+    EXPECT_EQ(t.area.usage().in_use, before.in_use);
+    EXPECT_EQ(t.area.usage().arrays, before.arrays);
+    EXPECT_EQ(array_area_used(), before.in_use);
+    // A later job's open reads block 0 into its buffer by channel program.
+    BufferLoads later(t.area, t.services, 0, BufferLoadsOpen::existing);
+    const auto core = t.area.storage().view(t.area.address(later.directory_buffer()), 8);
+    EXPECT_EQ(core[6] * 256 + core[7], 2);
+    // Two open at once would share one buffer: the second is refused, naming it.
+    try {
+        BufferLoads second(t.area, t.services, 0, BufferLoadsOpen::existing);
+        FAIL() << "opened twice";
+    } catch (const ArrayError& e) {
+        EXPECT_STREQ(e.what(), "array *BLDIR is already in core");
+    }
+}
+
 // A pack without the dataset, or with a dataset whose block 0 is not a directory, is refused,
 // naming what is missing.
 TEST(BufferLoads, APackWithoutTheDirectoryIsRefused) {
     Rig t;
     try {
-        BufferLoads none(t.services, 0, BufferLoadsOpen::existing);
+        BufferLoads none(t.area, t.services, 0, BufferLoadsOpen::existing);
         FAIL() << "opened";
     } catch (const emu::InputError& e) {
         EXPECT_STREQ(e.what(),
@@ -177,7 +248,7 @@ TEST(BufferLoads, APackWithoutTheDirectoryIsRefused) {
     t.services.append_block(h, emu::dasd::Bytes(3520, 0x11));
     t.services.close(h);
     try {
-        BufferLoads old(t.services, 0);
+        BufferLoads old(t.area, t.services, 0);
         FAIL() << "opened";
     } catch (const emu::InputError& e) {
         EXPECT_STREQ(e.what(), "ANIM.BUFLOADS block 0: not a directory of stored buffer loads (its "

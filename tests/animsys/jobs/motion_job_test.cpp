@@ -56,6 +56,11 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
     // buffer's pace) plus the 64.5 us every load takes; WOMAN's frames are a few vectors longer.
     // Each frame's generation includes its sequence's one-row entry decoded from the in-core
     // table, 36,250 ns (docs/cost-model.md, "The rest of the animation system's work").
+    // The frames are computed in the PLAY pass while ANIM.BUFLOADS is open, so every chain walk
+    // of the array area steps over its directory buffer *BLDIR too: each allocation's name
+    // search and first fit (L, CLI, BC, AR: 5,750 ns a block) and each UPIC looked up by name
+    // (L, CLI, BC, A: 6,250). A key frame's 33 allocations and 32 look-ups, 579,500 ns more;
+    // an in-between's 50 and 64, 975,000.
     struct Shown {
         std::string sequence;
         int frame;
@@ -65,12 +70,12 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
         emu::Ticks regeneration_ns;
     };
     const std::vector<Shown> shown{
-        {"RUN", 1, 62'171'890, 350, 414'500, 1'077'246},
-        {"RUN", 8, 153'758'000, 350, 414'500, 1'106'565},
-        {"RUN", 15, 163'751'060, 350, 414'500, 1'086'933},
-        {"WOMRUN", 1, 63'057'160, 380, 444'500, 1'191'801},
-        {"WOMRUN", 8, 155'659'470, 380, 444'500, 1'222'034},
-        {"WOMRUN", 15, 165'652'530, 382, 446'500, 1'202'401},
+        {"RUN", 1, 62'751'390, 350, 414'500, 1'077'246},
+        {"RUN", 8, 154'733'000, 350, 414'500, 1'106'565},
+        {"RUN", 15, 164'726'060, 350, 414'500, 1'086'933},
+        {"WOMRUN", 1, 63'636'660, 380, 444'500, 1'191'801},
+        {"WOMRUN", 8, 156'634'470, 380, 444'500, 1'222'034},
+        {"WOMRUN", 15, 166'627'530, 382, 446'500, 1'202'401},
     };
     ASSERT_EQ(r.frames.size(), shown.size());
     for (std::size_t i = 0; i < shown.size(); ++i) {
@@ -118,18 +123,19 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
     ASSERT_EQ(r.segments.size(), 8U);
     // Each segment once: the job's phases run in order (LOAD, MAP, then SEQ with PLAY, then
     // FILM over PLAY, then REPORT over LOAD and SEQ) and none comes back to a segment it left.
-    // (FILM's and REPORT's times moved when the deck scan and the decodes were charged: their
-    // reads begin at other angles of the pack.)
+    // (FILM's and REPORT's times moved when the deck scan and the decodes were charged, FILM's
+    // again when the PLAY pass made and freed *BLDIR (two more root entries, one more of PLAY's,
+    // the open): their reads begin at other angles of the pack.)
     // The root was read from the 2540's binary deck (270 cards, a card cycle each) when the
     // libraries were formatted, before the system pack held it; the others from the pack.
     // MEASURE is not called by this job.
     const std::vector<std::string> segments{
-        "ANIMROOT (ROOT)   X'00A50'  21600 BYTES    3816 ENTRIES   1 LOADS  16200.637 MS",
+        "ANIMROOT (ROOT)   X'00A50'  21600 BYTES    3818 ENTRIES   1 LOADS  16200.637 MS",
         "LOAD     -        X'0A000'  13912 BYTES       3 ENTRIES   1 LOADS     61.969 MS",
         "MAP      -        X'0D658'   4240 BYTES       1 ENTRIES   1 LOADS     51.314 MS",
         "SEQ      -        X'0A000'  16080 BYTES    1501 ENTRIES   1 LOADS     99.939 MS",
-        "PLAY     SEQ      X'0DED0'   6960 BYTES      19 ENTRIES   1 LOADS     25.000 MS",
-        "FILM     SEQ      X'0DED0'   5040 BYTES       8 ENTRIES   1 LOADS     95.541 MS",
+        "PLAY     SEQ      X'0DED0'   6960 BYTES      20 ENTRIES   1 LOADS     25.000 MS",
+        "FILM     SEQ      X'0DED0'   5040 BYTES       8 ENTRIES   1 LOADS     90.546 MS",
         "MEASURE  SEQ      X'0DED0'   4480 BYTES       0 ENTRIES   0 LOADS      0.000 MS",
         "REPORT   -        X'0A000'   2600 BYTES       1 ENTRIES   1 LOADS     47.924 MS"};
     EXPECT_EQ(r.segments, segments);
@@ -140,7 +146,7 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
     EXPECT_NE(paper.find("ARRAY AREA"), std::string::npos);
     // Nothing of the job is left in core but the free area.
     EXPECT_EQ(r.at_end.usage.arrays, 0U) << r.at_end.text;
-    EXPECT_EQ(r.busiest.usage.arrays, 308U); // the most arrays in core at once
+    EXPECT_EQ(r.busiest.usage.arrays, 309U); // the most arrays in core at once, *BLDIR among them
 }
 
 // The same inputs give the same figures (deterministic emulated time).

@@ -7,7 +7,9 @@
 #include "animsys/core/frame_set.h"
 #include "animsys/library/libraries.h"
 #include "animsys/picture/inbetween.h"
+#include "animsys/picture/short_math.h"
 #include "animsys/picture/spic_ops.h"
+#include "animsys/picture/upic_ops.h"
 #include "animsys/sequence/measure.h"
 #include "animsys/sequence/sequence_frames.h"
 #include "emulator/core/error.h"
@@ -445,6 +447,88 @@ TEST_F(SequenceFramesTest, RQ5MeasuredTableEqualsTheOneThatMadeTheSequence) {
     EXPECT_LT(max_point_distance(area, f.picture, g.picture).distance, 1e-4);
     free_picture(area, f.picture);
     free_picture(area, g.picture);
+    area.free(m.handle());
+}
+
+// Issue 12: the measure's work values live in a work array of the array area (*MEAS: REST and
+// PHI of each UPIC node, E each, then PX and PY), freed on every path. Only the table is left
+// behind; the freed block still holds the values as the measure left them (a work array is
+// neither cleared when made nor when freed): each node's REST, the principal's PHI of the last
+// column (its table value) and the pivot of the last frame measured.
+TEST_F(SequenceFramesTest, Issue12MeasureWorkValuesAreInAWorkArrayFreedAfter) {
+    SequenceFrames run(area, lib, "RUN");
+    const SpicArray man(area, handle_of(ArrayKind::spic, "MAN"));
+    const AngleTable runa(area, handle_of(ArrayKind::angle_table, "RUNA"));
+    // The pivot of the last frame measured, found first: an array made after the measure
+    // could take the freed work array's core.
+    const std::string principal = man.node(SpicArray::principal_row).name;
+    const SequenceFrame last = run.frame(21, "F");
+    UpicArray::PointE pivot{};
+    for (const PicturePart& part : last.picture.parts) {
+        pivot = part.b == principal ? UpicArray(area, part.handle).point_e(UpicArray::pivot_row)
+                                    : pivot;
+    }
+    free_picture(area, last.picture);
+    auto live_blocks = [this] {
+        std::vector<std::string> out;
+        for (const BlockInfo& b : area.blocks()) {
+            if (b.kind != ArrayKind::free) {
+                out.push_back(std::string(array_kind_name(b.kind)) + " " + b.name + " " +
+                              std::to_string(b.length));
+            }
+        }
+        return out;
+    };
+    const std::vector<std::string> before = live_blocks();
+    const AreaUsage used = area.usage();
+    AngleTable m = measure_angle_table(area, lib, "RUN", man, "RUNM", {1, 5, 9, 13, 17, 21}, &runa);
+    std::vector<std::string> after = live_blocks();
+    const std::string table = std::string(array_kind_name(ArrayKind::angle_table)) + " RUNM " +
+                              std::to_string(area.capacity(m.handle()) + block_header_bytes);
+    const auto t = std::find(after.begin(), after.end(), table);
+    ASSERT_NE(t, after.end()) << table;
+    after.erase(t);
+    EXPECT_EQ(after, before);
+    EXPECT_EQ(area.usage().in_use, used.in_use + area.capacity(m.handle()) + block_header_bytes);
+    EXPECT_EQ(area.usage().arrays, used.arrays + 1);
+
+    // The work array's image: REST of each UPIC node in tree order, stride 8; then PX, PY.
+    std::vector<std::uint32_t> rest;
+    std::uint32_t principal_at = 0; // its place among them
+    for (const SpicNode& n : man.nodes()) {
+        if (n.kind == SpicRowKind::upic) {
+            principal_at = n.row == SpicArray::principal_row
+                               ? static_cast<std::uint32_t>(rest.size())
+                               : principal_at;
+            rest.push_back(
+                geometry::given(upic_ops::skeleton_angle(spic_ops::node_upic(area, man, n.row)),
+                                "REST")
+                    .to_bits());
+        }
+    }
+    ASSERT_EQ(rest.size(), 16U);
+    const emu::CoreStorage& core = area.storage();
+    std::vector<std::uint32_t> found;
+    for (std::uint32_t p = area.origin(); p + 8 * 16 + 8 <= area.origin() + area.length(); p += 4) {
+        bool same = true;
+        for (std::uint32_t k = 0; k < 16 && same; ++k) {
+            same = core.load_u32(p + 8 * k) == rest[k];
+        }
+        if (same && core.load_u32(p + 128) == pivot.x.to_bits() &&
+            core.load_u32(p + 132) == pivot.y.to_bits()) {
+            found.push_back(p);
+        }
+    }
+    ASSERT_EQ(found.size(), 1U);
+    EXPECT_EQ(core.load_u32(found[0] + 8 * principal_at + 4),
+              m.value_e(m.find(principal), 6).to_bits());
+    // And it lies in free core now, inside a free block of the chain.
+    bool in_free = false;
+    for (const BlockInfo& b : area.blocks()) {
+        in_free = in_free || (b.kind == ArrayKind::free && found[0] >= b.origin + 24 &&
+                              found[0] + 136 <= b.origin + b.length);
+    }
+    EXPECT_TRUE(in_free);
     area.free(m.handle());
 }
 
