@@ -27,19 +27,33 @@ Real4 given(double value, const char* what) {
     }
 }
 
+namespace {
+
+// A library call, its refusal made the animation system's error.
+template <class Call> Real4 library_call(Call&& call) {
+    try {
+        return call();
+    } catch (const emu::FortranLibraryError& e) {
+        throw ArrayError(std::string("the FORTRAN library refused the call: ") + e.what());
+    }
+}
+
+} // namespace
+
 SinCos ShortMath::sin_cos_degrees(Real4 degrees) {
     // LE F0,DEG ; ME F0,RADIAN ; STE F0,ARG
     const Real4 argument =
         m_fpu.store(m_fpu.multiply(m_fpu.load(degrees), radian, emu::Operand::storage));
     SinCos out;
-    out.sin = m_fpu.store(m_library.sin(argument)); // CALL SIN ; STE F0,S
-    out.cos = m_fpu.store(m_library.cos(argument)); // CALL COS ; STE F0,C
+    // CALL SIN ; STE F0,S ; CALL COS ; STE F0,C
+    out.sin = m_fpu.store(library_call([&] { return m_library.sin(argument); }));
+    out.cos = m_fpu.store(library_call([&] { return m_library.cos(argument); }));
     return out;
 }
 
 Real4 ShortMath::atan2_degrees(Real4 dy, Real4 dx) {
     // CALL ATAN2 ; ME F0,DEGREE ; STE F0,A
-    const Real4 radians = m_library.atan2(dy, dx);
+    const Real4 radians = library_call([&] { return m_library.atan2(dy, dx); });
     return m_fpu.store(m_fpu.multiply(radians, degree, emu::Operand::storage));
 }
 
@@ -53,7 +67,8 @@ Real4 ShortMath::length(Real4 dx, Real4 dy) {
     const Real4 xx = m_fpu.multiply(x, x);
     const Real4 y = m_fpu.load(dy);
     const Real4 yy = m_fpu.multiply(y, y);
-    return m_library.sqrt(m_fpu.store(m_fpu.add(xx, yy)));
+    const Real4 sum = m_fpu.store(m_fpu.add(xx, yy));
+    return library_call([&] { return m_library.sqrt(sum); });
 }
 
 } // namespace anim::geometry

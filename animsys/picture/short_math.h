@@ -45,10 +45,14 @@ public:
 
     emu::Fpu& fpu() noexcept { return m_fpu; }
 
+    // Each routine below refuses what the library refuses (SIN or COS of an argument past its
+    // limit, ATAN2(0, 0), SQRT of a negative number) with ArrayError naming the call and the
+    // argument's image, as the library's message did.
+    //
     // SIN and COS of an angle in degrees (R-A1's rotations): LE DEG; ME RADIAN; STE ARG; the
     // SIN call; STE; the COS call; STE.
     SinCos sin_cos_degrees(Real4 degrees);
-    // ATAN2(DY, DX) in degrees, (-180, 180]: the library call, then MER by 180/pi and STE.
+    // ATAN2(DY, DX) in degrees, (-180, 180]: the library call, then ME by 180/pi and STE.
     Real4 atan2_degrees(Real4 dy, Real4 dx);
     // A - B: LE, SE, STE.
     Real4 difference(Real4 a, Real4 b);

@@ -214,6 +214,10 @@ double skeleton_angle(const UpicArray& upic) {
     // LE F0,QY ; SE F0,PY ; STE F0,DY ; LE F0,QX ; SE F0,PX ; STE F0,DX ; CALL ATAN2
     const Real4 dy = fpu.store(fpu.subtract(fpu.load(q.y), p.y, Operand::storage));
     const Real4 dx = fpu.store(fpu.subtract(fpu.load(q.x), p.x, Operand::storage));
+    if (dx.to_double() == 0.0 && dy.to_double() == 0.0) {
+        throw ArrayError(what(upic) + ": its skeleton, row " + std::to_string(from) + " to row " +
+                         std::to_string(to) + ", has no length, so it has no angle");
+    }
     return math.atan2_degrees(dy, dx).to_double();
 }
 

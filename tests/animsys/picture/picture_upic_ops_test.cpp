@@ -115,6 +115,21 @@ TEST(PictureUpicOps, RU3SkeletonIsPivotToEachAttachmentHinge) {
     EXPECT_EQ(upic_ops::skeleton_angle(hand), emu::Real4::from_bits(0xC259'FFFE).to_double());
 }
 
+// A skeleton of no length has no angle (ATAN2(0, 0) is refused by the library): ArrayError
+// naming the UPIC and the rows, never a crash.
+TEST(PictureUpicOps, RU3SkeletonOfNoLengthIsRefused) {
+    Area t;
+    UpicArray hand = UpicArray::create(t.area, "BOX", "HAND", 2, 1);
+    hand.add_point({.x = 0.0, .y = 0.0, .intensity = 0}); // on the pivot
+    try {
+        (void)upic_ops::skeleton_angle(hand);
+        FAIL() << "an angle of no vector";
+    } catch (const ArrayError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "UPIC BOX.HAND: its skeleton, row 2 to row 3, has no length, so it has no angle");
+    }
+}
+
 // R-U6: a rotation about (1, 0) translates the centre to the origin, rotates, translates back:
 // every row in use turns, hinges included.
 TEST(PictureUpicOps, RU6RotationAboutACentre) {
