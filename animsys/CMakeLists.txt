@@ -6,6 +6,7 @@ m44_library(m44_animsys SOURCES
   core/routines.cpp
   core/core_charges.cpp
   core/array_area.cpp
+  core/work_array.cpp
   core/upic_array.cpp
   core/spic_array.cpp
   core/spic_rows.cpp

@@ -246,12 +246,13 @@ std::uint32_t ArrayArea::resolve(ArrayHandle handle) const {
     return block;
 }
 
-// The search for a name already in core: the whole chain (the usual case, none found; a found
-// one is refused). A block of the kind asked for is compared field by field, FRAME (LH, CH,
-// BC), then A and B each as a fullword (L, C, BC) and a halfword (LH, CH, BC), up to the first
-// that differs (its BC taken, to the next block).
-void ArrayArea::charge_name_search(const Key& key) {
+// The search for a name already in core, charged (the block found, or 0): the whole chain (the
+// usual case, none found; a found one is refused). A block of the kind asked for is compared field
+// by field, FRAME (LH, CH, BC), then A and B each as a fullword (L, C, BC) and a halfword (LH, CH,
+// BC), up to the first that differs (its BC taken, to the next block).
+std::uint32_t ArrayArea::charged_name_search(const Key& key) {
     const std::uint32_t end = m_origin + m_length;
+    std::uint32_t found = 0;
     std::uint64_t blocks = 0;
     std::uint64_t word_tests = 0; // L, C, BC
     std::uint64_t half_tests = 0; // LH, CH, BC
@@ -287,6 +288,7 @@ void ArrayArea::charge_name_search(const Key& key) {
             }
         }
         exits += differs ? 1 : 0;
+        found = found == 0 && !differs ? block : found;
     }
     const std::uint64_t tests = word_tests + half_tests;
     m_supervisor.charge(scaled({{chain_step_profile, blocks}}));
@@ -296,21 +298,28 @@ void ArrayArea::charge_name_search(const Key& key) {
                                                   {emu::Op::CH, half_tests},
                                                   {emu::Op::BC_taken, exits},
                                                   {emu::Op::BC_not_taken, tests - exits}});
+    return found;
 }
 
-// First fit's walk up to `found` (0: the whole chain), each free block's length compared.
-void ArrayArea::charge_first_fit(std::uint32_t found) {
+// First fit, its walk charged: up to the block that fits (0: none, the whole chain walked),
+// each free block's length compared.
+std::uint32_t ArrayArea::charged_first_fit(std::uint32_t block_bytes) {
     const std::uint32_t end = m_origin + m_length;
     std::uint64_t blocks = 0;
     std::uint64_t free_blocks = 0;
+    std::uint32_t found = 0;
     for (std::uint32_t block = m_origin; block < end; block += m_storage.load_u32(block)) {
         ++blocks;
-        free_blocks += m_storage.load_u8(block + 4) == 0 ? 1 : 0;
-        if (block == found) {
-            break;
+        if (m_storage.load_u8(block + 4) == 0) {
+            ++free_blocks;
+            if (m_storage.load_u32(block) >= block_bytes) {
+                found = block;
+                break;
+            }
         }
     }
     m_supervisor.charge(scaled({{chain_step_profile, blocks}, {chain_fit_profile, free_blocks}}));
+    return found;
 }
 
 std::uint32_t ArrayArea::first_fit(std::uint32_t block_bytes) const {
@@ -355,20 +364,17 @@ ArrayHandle ArrayArea::place(ArrayKind kind, const ArrayName& name, std::uint32_
             .b = c6_name(name.b, system),
             .frame = name.frame,
             .live = true};
-    charge_name_search(key);
-    if (find_block(key) != 0) {
+    if (charged_name_search(key) != 0) {
         throw ArrayError("array " + key_text(key) + " is already in core");
     }
     if (bytes == 0 || bytes > m_length) {
         throw CoreFullError(key_text(key), bytes, usage().largest_free);
     }
     const std::uint32_t need = block_header_bytes + round8(bytes);
-    std::uint32_t block = first_fit(need);
-    charge_first_fit(block);
+    std::uint32_t block = charged_first_fit(need);
     if (block == 0) {
         compact();
-        block = first_fit(need);
-        charge_first_fit(block);
+        block = charged_first_fit(need);
     }
     if (block == 0) {
         throw CoreFullError(key_text(key), bytes, usage().largest_free);

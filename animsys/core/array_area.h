@@ -255,8 +255,8 @@ private:
                     const Key& key, std::span<const CopySegment> plan);
     ArrayHandle place(ArrayKind kind, const ArrayName& name, std::uint32_t bytes,
                       std::uint16_t width, bool clear);
-    void charge_name_search(const Key& key);
-    void charge_first_fit(std::uint32_t found);
+    std::uint32_t charged_name_search(const Key& key);
+    std::uint32_t charged_first_fit(std::uint32_t block_bytes);
     void clear_bytes(std::uint32_t address, std::uint32_t bytes);
     void update_core_map();
     BlockInfo info_at(std::uint32_t block) const;

@@ -278,15 +278,15 @@ void UpicArray::set_point_e(int row, PointE point) {
     m_area->set_flags(m_handle, static_cast<std::uint8_t>(m_area->flags(m_handle) | flag_modified));
 }
 
-void UpicArray::write_row(int row, const UpicPoint& point, emu::HfpRounding rounding) {
+void UpicArray::write_row(int row, const UpicPoint& point) {
     const bool hinge = row <= hinges_allowed() + 1;
     if (hinge ? (point.intensity != 0 && point.intensity != 1) : point.intensity < 0) {
         throw ArrayError("UPIC " + m_area->name(m_handle) + ": intensity " +
                          std::to_string(point.intensity) + " is not allowed for a " +
                          (hinge ? "hinge (0 or 1)" : "flesh point (0 or more)"));
     }
-    const emu::HfpShort x = emu::to_hfp_short(point.x, rounding);
-    const emu::HfpShort y = emu::to_hfp_short(point.y, rounding);
+    const emu::HfpShort x = emu::to_hfp_short(point.x, emu::HfpRounding::round);
+    const emu::HfpShort y = emu::to_hfp_short(point.y, emu::HfpRounding::round);
     for (const emu::HfpShort& v : {x, y}) {
         if (v.condition == emu::HfpCondition::exponent_overflow ||
             v.condition == emu::HfpCondition::not_finite) {
@@ -303,12 +303,6 @@ void UpicArray::write_row(int row, const UpicPoint& point, emu::HfpRounding roun
 void UpicArray::set_point(int row, const UpicPoint& point) {
     check_in_use(row);
     write_row(row, point);
-    m_area->set_flags(m_handle, static_cast<std::uint8_t>(m_area->flags(m_handle) | flag_modified));
-}
-
-void UpicArray::set_point(int row, const UpicPoint& point, emu::HfpRounding rounding) {
-    check_in_use(row);
-    write_row(row, point, rounding);
     m_area->set_flags(m_handle, static_cast<std::uint8_t>(m_area->flags(m_handle) | flag_modified));
 }
 

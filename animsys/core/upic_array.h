@@ -87,10 +87,9 @@ public:
     // row in use; its I is kept.
     void set_point_e(int row, PointE point);
     // Moves a point or a hinge in place (R-U4, "move a point or a hinge"): the row is kept.
+    // The point is typed or card input, rounded to short (layouts.md section 0); a computed
+    // coordinate is stored as the arithmetic left it, by set_point_e.
     void set_point(int row, const UpicPoint& point);
-    // The same with the conversion named: a computed coordinate is truncated, as the 360's
-    // arithmetic leaves it; typed and card input is rounded (layouts.md section 0).
-    void set_point(int row, const UpicPoint& point, emu::HfpRounding rounding);
 
     // A flesh point after the last one; grows the array (R-U4) when NU = NA. Returns its row.
     int add_point(const UpicPoint& point);
@@ -118,8 +117,7 @@ public:
 
 private:
     void check_in_use(int row) const;
-    void write_row(int row, const UpicPoint& point,
-                   emu::HfpRounding rounding = emu::HfpRounding::round);
+    void write_row(int row, const UpicPoint& point);
     void move_rows(int from_row, int to_row, int rows);
     void set_header(std::uint16_t na, std::uint16_t nu, std::uint16_t ha, std::uint16_t hu);
     std::uint16_t header(int offset) const;

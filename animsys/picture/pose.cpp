@@ -7,6 +7,7 @@
 
 #include "animsys/core/routines.h"
 #include "animsys/core/upic_array.h"
+#include "animsys/core/work_array.h"
 #include "animsys/picture/geometry_cost.h"
 #include "animsys/picture/spic_ops.h"
 #include "animsys/picture/upic_ops.h"
@@ -43,69 +44,53 @@ struct Planned {
 // store what they compute, so that it takes core as a 1972 program's work arrays did: for
 // each SPIC row 9 E (a node's map A, B, C, D, U, V, E, F and its PHI), then X and Y of every
 // row in use of every part, in plan order. Made before the frame's arrays, freed after them.
-// The stores are the STEs the unit has already charged; the loads are the RX operands of the
-// statements that use them.
 class PoseWork {
 public:
     static constexpr std::uint32_t node_bytes = 36;
 
     PoseWork(ArrayArea& area, std::size_t rows, std::size_t points)
-        : m_area(area), m_handle(area.allocate_work(
-                            {.a = "*POSE", .b = "", .frame = 0},
-                            static_cast<std::uint32_t>(node_bytes * rows +
-                                                       8 * std::max<std::size_t>(points, 1)))),
+        : m_work(
+              area, "*POSE",
+              static_cast<std::uint32_t>(node_bytes * rows + 8 * std::max<std::size_t>(points, 1))),
           m_points_at(static_cast<std::uint32_t>(node_bytes * rows)) {}
-    ~PoseWork() {
-        try {
-            m_area.free(m_handle);
-        } catch (...) {
-            // freeing a live block does not fail; nothing to add to an error in flight
-        }
-    }
-    PoseWork(const PoseWork&) = delete;
-    PoseWork& operator=(const PoseWork&) = delete;
 
     void set_map(std::size_t row, const Affine& m) {
         std::uint32_t at = node(row);
         for (const Real4 v : {m.a, m.b, m.c, m.d, m.u, m.v, m.e, m.f}) {
-            put(at, v);
+            m_work.put_e(at, v);
             at += 4;
         }
     }
     Affine map(std::size_t row) const {
         const std::uint32_t at = node(row);
-        return {.a = get(at),
-                .b = get(at + 4),
-                .c = get(at + 8),
-                .d = get(at + 12),
-                .u = get(at + 16),
-                .v = get(at + 20),
-                .e = get(at + 24),
-                .f = get(at + 28)};
+        return {.a = m_work.get_e(at),
+                .b = m_work.get_e(at + 4),
+                .c = m_work.get_e(at + 8),
+                .d = m_work.get_e(at + 12),
+                .u = m_work.get_e(at + 16),
+                .v = m_work.get_e(at + 20),
+                .e = m_work.get_e(at + 24),
+                .f = m_work.get_e(at + 28)};
     }
-    void set_phi(std::size_t row, Real4 v) { put(node(row) + 32, v); }
-    Real4 phi(std::size_t row) const { return get(node(row) + 32); }
+    void set_phi(std::size_t row, Real4 v) { m_work.put_e(node(row) + 32, v); }
+    Real4 phi(std::size_t row) const { return m_work.get_e(node(row) + 32); }
     void set_point(std::size_t k, UpicArray::PointE p) {
-        put(point(k), p.x);
-        put(point(k) + 4, p.y);
+        m_work.put_e(point(k), p.x);
+        m_work.put_e(point(k) + 4, p.y);
     }
-    UpicArray::PointE point_at(std::size_t k) const { return {get(point(k)), get(point(k) + 4)}; }
+    UpicArray::PointE point_at(std::size_t k) const {
+        return {m_work.get_e(point(k)), m_work.get_e(point(k) + 4)};
+    }
 
 private:
-    // Addresses are taken afresh each time: an allocation may compact the area and move it.
-    std::uint32_t node(std::size_t row) const {
-        return m_area.address(m_handle) + node_bytes * static_cast<std::uint32_t>(row);
+    static std::uint32_t node(std::size_t row) {
+        return node_bytes * static_cast<std::uint32_t>(row);
     }
     std::uint32_t point(std::size_t k) const {
-        return m_area.address(m_handle) + m_points_at + 8 * static_cast<std::uint32_t>(k);
-    }
-    void put(std::uint32_t address, Real4 v) { m_area.storage().store_u32(address, v.to_bits()); }
-    Real4 get(std::uint32_t address) const {
-        return Real4::from_bits(m_area.storage().load_u32(address));
+        return m_points_at + 8 * static_cast<std::uint32_t>(k);
     }
 
-    ArrayArea& m_area;
-    ArrayHandle m_handle;
+    WorkArray m_work;
     std::uint32_t m_points_at;
 };
 

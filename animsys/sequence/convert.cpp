@@ -11,6 +11,7 @@
 #include "animsys/core/core_charges.h"
 #include "animsys/core/frame_set.h"
 #include "animsys/core/routines.h"
+#include "animsys/core/work_array.h"
 #include "animsys/sequence/sequence_frames_internal.h"
 #include "animsys/sequence/sequence_kinds.h"
 #include "emulator/core/error.h"
@@ -60,32 +61,15 @@ struct Kept {
 class ItemInCore {
 public:
     explicit ItemInCore(ArrayArea& area) : m_area(area) {}
-    ~ItemInCore() {
-        if (m_handle) {
-            try {
-                m_area.free(*m_handle);
-            } catch (...) {
-                // freeing a live block does not fail; nothing to add to an error in flight
-            }
-        }
-    }
-    ItemInCore(const ItemInCore&) = delete;
-    ItemInCore& operator=(const ItemInCore&) = delete;
 
-    void make(std::uint32_t bytes) {
-        m_handle = m_area.allocate_work({.a = "*FSET", .b = "", .frame = 0}, bytes);
-        m_size = bytes;
-    }
-    std::uint32_t address(std::uint32_t offset) const { return m_area.address(*m_handle) + offset; }
-    std::span<const std::uint8_t> view() const {
-        return m_area.storage().view(m_area.address(*m_handle), m_size);
-    }
-    std::uint32_t size() const { return m_size; }
+    void make(std::uint32_t bytes) { m_work.emplace(m_area, "*FSET", bytes); }
+    std::uint32_t address(std::uint32_t offset) const { return m_work->address(offset); }
+    std::span<const std::uint8_t> view() const { return m_work->view(); }
+    std::uint32_t size() const { return m_work ? m_work->size() : 0; }
 
 private:
     ArrayArea& m_area;
-    std::optional<ArrayHandle> m_handle;
-    std::uint32_t m_size = 0;
+    std::optional<WorkArray> m_work;
 };
 
 // A frame's tree as the item carries it (layouts.md section 6): the tree in pre-order from the

@@ -3,6 +3,7 @@
 
 #include "animsys/core/core_charges.h"
 #include "animsys/core/routines.h"
+#include "animsys/core/work_array.h"
 #include "animsys/picture/short_math.h"
 #include "animsys/picture/spic_ops.h"
 #include "animsys/picture/upic_ops.h"
@@ -45,51 +46,30 @@ Real4 difference(emu::Supervisor& supervisor, emu::Fpu& fpu, Real4 a, Real4 b) {
 // UPIC node of the base SPIC in tree order, REST (its skeleton angle in the base) and PHI (its
 // angle in the frame against REST), E each; then PX and PY, the pivot where the last column
 // left it. Made after the table (so that freeing it leaves no hole in front of the result),
-// freed on every path. The stores are the STEs the unit has already charged; the loads are
-// the RX operands of the statements that use them. Addresses are taken afresh at each access:
-// the frames' arrays are allocated while it lives, and an allocation may compact the area.
+// freed on every path (work_array.h).
 class MeasureWork {
 public:
     static constexpr std::uint32_t node_bytes = 8;
 
     MeasureWork(ArrayArea& area, std::size_t nodes)
-        : m_area(area),
-          m_handle(area.allocate_work({.a = "*MEAS", .b = "", .frame = 0},
-                                      static_cast<std::uint32_t>(node_bytes * nodes + 8))),
+        : m_work(area, "*MEAS", static_cast<std::uint32_t>(node_bytes * nodes + 8)),
           m_pivot_at(static_cast<std::uint32_t>(node_bytes * nodes)) {}
-    ~MeasureWork() {
-        try {
-            m_area.free(m_handle);
-        } catch (...) {
-            // freeing a live block does not fail; nothing to add to an error in flight
-        }
-    }
-    MeasureWork(const MeasureWork&) = delete;
-    MeasureWork& operator=(const MeasureWork&) = delete;
 
-    void set_rest(std::size_t k, Real4 v) { put(node(k), v); }
-    Real4 rest(std::size_t k) const { return get(node(k)); }
-    void set_phi(std::size_t k, Real4 v) { put(node(k) + 4, v); }
-    Real4 phi(std::size_t k) const { return get(node(k) + 4); }
+    void set_rest(std::size_t k, Real4 v) { m_work.put_e(node(k), v); }
+    Real4 rest(std::size_t k) const { return m_work.get_e(node(k)); }
+    void set_phi(std::size_t k, Real4 v) { m_work.put_e(node(k) + 4, v); }
+    Real4 phi(std::size_t k) const { return m_work.get_e(node(k) + 4); }
     void set_pivot(Real4 x, Real4 y) {
-        put(pivot(), x);
-        put(pivot() + 4, y);
+        m_work.put_e(m_pivot_at, x);
+        m_work.put_e(m_pivot_at + 4, y);
     }
-    Real4 px() const { return get(pivot()); }
-    Real4 py() const { return get(pivot() + 4); }
+    Real4 px() const { return m_work.get_e(m_pivot_at); }
+    Real4 py() const { return m_work.get_e(m_pivot_at + 4); }
 
 private:
-    std::uint32_t node(std::size_t k) const {
-        return m_area.address(m_handle) + node_bytes * static_cast<std::uint32_t>(k);
-    }
-    std::uint32_t pivot() const { return m_area.address(m_handle) + m_pivot_at; }
-    void put(std::uint32_t address, Real4 v) { m_area.storage().store_u32(address, v.to_bits()); }
-    Real4 get(std::uint32_t address) const {
-        return Real4::from_bits(m_area.storage().load_u32(address));
-    }
+    static std::uint32_t node(std::size_t k) { return node_bytes * static_cast<std::uint32_t>(k); }
 
-    ArrayArea& m_area;
-    ArrayHandle m_handle;
+    WorkArray m_work;
     std::uint32_t m_pivot_at;
 };
 

@@ -23,6 +23,7 @@ using emu::Operand;
 using emu::Real4;
 using test::Area;
 using test::build_arm;
+using test::part;
 
 // The hand's unit: a bare account, so nothing the hand does reaches the machine.
 struct Hand {
@@ -62,16 +63,6 @@ struct Hand {
 
 Real4 card(double v) {
     return Real4::from_card(v);
-}
-
-const PicturePart& part(const FrameResult& f, const std::string& b) {
-    for (const PicturePart& p : f.picture.parts) {
-        if (p.b == b) {
-            return p;
-        }
-    }
-    ADD_FAILURE() << "no part " << b;
-    return f.picture.parts.front();
 }
 
 // R-A1-R-A4: shoulder 30, elbow (locked) 15 more, the whole picture moved 0.5 along x, turned

@@ -26,6 +26,7 @@ namespace {
 using test::Area;
 using test::build_arm;
 using test::Bytes;
+using test::part;
 
 bool has(const std::string& text, const std::string& part) {
     return text.find(part) != std::string::npos;
@@ -50,16 +51,6 @@ AngleTable build_table(ArrayArea& area, const std::string& name, int keys,
         }
     }
     return t;
-}
-
-const PicturePart& part(const FrameResult& f, const std::string& b) {
-    for (const PicturePart& p : f.picture.parts) {
-        if (p.b == b) {
-            return p;
-        }
-    }
-    ADD_FAILURE() << "no part " << b;
-    return f.picture.parts.front();
 }
 
 // Within HFP precision of a figure a few inches across: 1e-5 relative to its size.

@@ -1,6 +1,6 @@
 // Tests of the UPIC operations (animsys/picture/upic_ops.h; thesis chapter 3 section A, R-U3,
 // R-U5, R-U6, R-S8; FMT4; docs/layouts.md section 2) and the UpicArray primitives they rest on
-// (insert_point, delete_point, copy, set_point with truncation): every byte read from core.
+// (insert_point, delete_point, copy, set_point rounding typed input): every byte read from core.
 #include "animsys/picture/upic_ops.h"
 #include "tests/support/animsys_area.h"
 
