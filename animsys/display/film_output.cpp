@@ -3,6 +3,7 @@
 #include "animsys/display/film_output.h"
 
 #include "animsys/core/routines.h"
+#include "emulator/graphics/screen_pen.h"
 
 #include <algorithm>
 #include <array>
@@ -16,78 +17,80 @@ namespace gfx = emu::graphics;
 using emu::Op;
 using emu::OpCount;
 
-// The viewport and the scissor test for one point (the CalComp library charges the rest).
-constexpr std::array viewport_profile{OpCount{Op::ME, 2}, OpCount{Op::AE, 2}, OpCount{Op::CE, 4},
-                                      OpCount{Op::BC_not_taken, 4}};
-
-// Buffer units are plot units: 400 to the plotter inch.
-double page(std::int32_t units) {
-    return static_cast<double>(units) / emu::plotting::plot_units_per_inch;
+// The text's height in plotter inches: the 2250's basic character, 10 RU = 40 units of 400 an
+// inch (a constant of the program).
+const emu::Real4& text_height() {
+    static const emu::Real4 height = emu::Real4::constant(
+        gfx::character_height_inches() * gfx::units_per_inch / emu::plotting::plot_units_per_inch);
+    return height;
 }
 
+// The 2250's mapping on the unit (display_library.h): the same viewport map, scissor and units,
+// so a film frame has the strokes of the 2250's picture; every instruction is charged.
 class FilmSink final : public PictureSink {
 public:
     FilmSink(emu::plotting::CalCompPlotter& plotter, emu::Supervisor& supervisor)
-        : m_plotter(plotter), m_supervisor(supervisor) {}
+        : m_plotter(plotter), m_fpu(supervisor) {}
 
-    void viewport(const gfx::Viewport& viewport) override { m_viewport = viewport; }
-    void move(double x, double y) override {
-        m_pen_x = x;
-        m_pen_y = y;
+    void viewport(const gfx::Viewport& viewport) override {
+        m_pen.set_map(gfx::ViewportMap::compute(m_fpu, viewport));
     }
-    void draw(double x, double y) override {
-        m_supervisor.charge(viewport_profile);
-        double x0 = m_viewport.map_x(m_pen_x), y0 = m_viewport.map_y(m_pen_y);
-        double x1 = m_viewport.map_x(x), y1 = m_viewport.map_y(y);
-        m_pen_x = x;
-        m_pen_y = y;
-        const gfx::Rect& s = m_viewport.screen;
-        if (!s.contains(x0, y0) || !s.contains(x1, y1)) {
+    void move(emu::Real4 x, emu::Real4 y) override { m_pen.move(emu::ShortPoint{x, y}); }
+    void draw(emu::Real4 x, emu::Real4 y) override {
+        bool cut = false;
+        const std::optional<gfx::UnitSegment> s = m_pen.draw(m_fpu, emu::ShortPoint{x, y}, cut);
+        if (cut) {
             ++clipped;
-            if (!gfx::clip_segment(s, x0, y0, x1, y1)) {
-                return;
-            }
         }
-        line(gfx::to_units(x0), gfx::to_units(y0), gfx::to_units(x1), gfx::to_units(y1));
+        if (s) {
+            line(s->from, s->to);
+        }
     }
-    void marker(double x, double y) override {
-        m_supervisor.charge(viewport_profile);
-        m_pen_x = x;
-        m_pen_y = y;
-        const double fx = m_viewport.map_x(x), fy = m_viewport.map_y(y);
-        if (!m_viewport.screen.contains(fx, fy)) {
+    void marker(emu::Real4 x, emu::Real4 y) override {
+        const std::optional<gfx::UnitPoint> c = m_pen.at(m_fpu, emu::ShortPoint{x, y});
+        if (!c) {
             ++clipped;
             return;
         }
-        const std::int32_t u = gfx::to_units(fx), v = gfx::to_units(fy);
         const auto at = [](std::int32_t w) { return std::clamp(w, 0, gfx::face_units); };
-        line(at(u - gfx::marker_half_units), v, at(u + gfx::marker_half_units), v);
-        line(u, at(v - gfx::marker_half_units), u, at(v + gfx::marker_half_units));
+        line({at(c->x - gfx::marker_half_units), c->y}, {at(c->x + gfx::marker_half_units), c->y});
+        line({c->x, at(c->y - gfx::marker_half_units)}, {c->x, at(c->y + gfx::marker_half_units)});
     }
-    void text(double x, double y, std::string_view text) override {
-        m_supervisor.charge(viewport_profile);
-        const std::int32_t u = gfx::to_units(m_viewport.map_x(x));
-        const std::int32_t v = gfx::to_units(m_viewport.map_y(y));
-        const double height = gfx::character_height_inches() * gfx::units_per_inch /
-                              emu::plotting::plot_units_per_inch;
-        m_plotter.symbol(page(u), page(v) - height, height, text, 0.0);
+    void text(emu::Real4 x, emu::Real4 y, std::string_view text) override {
+        m_pen.move(emu::ShortPoint{x, y});
+        const emu::ShortPoint f = m_pen.map().map(m_fpu, emu::ShortPoint{x, y});
+        const emu::Real4 top = page(gfx::to_units(m_fpu, f.y));
+        m_plotter.symbol(page(gfx::to_units(m_fpu, f.x)),
+                         m_fpu.subtract(top, text_height(), emu::Operand::storage), text_height(),
+                         text, emu::Real4{});
+        m_plotted = false;
     }
 
     std::uint64_t draws = 0;
     std::uint64_t clipped = 0;
 
 private:
-    void line(std::int32_t x0, std::int32_t y0, std::int32_t x1, std::int32_t y1) {
-        m_plotter.plot(page(x0), page(y0), emu::plotting::pen_up);
-        m_plotter.plot(page(x1), page(y1), emu::plotting::pen_down);
+    // Buffer units are plot units: FLOAT(U) / 400. is the plotter inch PLOT is given.
+    emu::Real4 page(std::int32_t u) {
+        static const emu::Real4 per_inch = emu::Real4::constant(emu::plotting::plot_units_per_inch);
+        return m_fpu.divide(m_fpu.float_of(u), per_inch, emu::Operand::storage);
+    }
+    // PLOT(X0, Y0, 3) only when the pen is not already there (a polyline's next vector).
+    void line(gfx::UnitPoint from, gfx::UnitPoint to) {
+        if (!m_plotted || !(from == m_last)) {
+            m_plotter.plot(page(from.x), page(from.y), emu::plotting::pen_up);
+        }
+        m_plotter.plot(page(to.x), page(to.y), emu::plotting::pen_down);
+        m_plotted = true;
+        m_last = to;
         ++draws;
     }
 
     emu::plotting::CalCompPlotter& m_plotter;
-    emu::Supervisor& m_supervisor;
-    gfx::Viewport m_viewport{};
-    double m_pen_x = 0;
-    double m_pen_y = 0;
+    emu::Fpu m_fpu;
+    gfx::ScreenPen m_pen;
+    bool m_plotted = false; // the plotter's pen is at m_last (a text call moves it elsewhere)
+    gfx::UnitPoint m_last{};
 };
 
 } // namespace

@@ -17,8 +17,10 @@
 //   CalComp's, not the character generator's.
 // - A frame is exposed by FRAME (ADVANCE FILM) after each picture. The plot records reach the 835
 //   when the PLOTS buffer fills and when finish() ends the run (PLOT with 999).
-// - Cost: the reading of core as on the 2250 (picture_display.h); the viewport and the scissor
-//   test per point ME 2, AE 2, CE 4, BC 4; the CalComp library charges its own calls.
+// - Arithmetic and cost: the reading of core as on the 2250 (picture_display.h); the viewport
+//   map, the scissor and the units in REAL*4 on the unit exactly as the 2250 package computes
+//   them (display_library.h), then FLOAT(U) / 400. for PLOT; each instruction charged as it
+//   runs; the CalComp library charges its own calls.
 #pragma once
 
 #include "animsys/display/picture_display.h"

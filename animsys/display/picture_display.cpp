@@ -38,19 +38,40 @@ constexpr bool upic_form(ArrayKind kind) {
 
 constexpr gfx::Viewport face_viewport{.window = gfx::face, .screen = gfx::face};
 
+// The unit a trace computes on: charged in a store pass, not in the count pass.
+class Fpu4 {
+public:
+    Fpu4(emu::Supervisor& supervisor, bool charge)
+        : m_uncharged(supervisor.model()),
+          m_fpu(charge ? static_cast<emu::CpuCharger&>(supervisor) : m_uncharged) {}
+    emu::Fpu& fpu() { return m_fpu; }
+
+private:
+    emu::UnchargedAccount m_uncharged;
+    emu::Fpu m_fpu;
+};
+
 std::string array_text(ArrayArea& area, ArrayHandle handle) {
     return std::string(array_kind_name(area.kind(handle))) + " " + area.name(handle);
 }
 
+// A row as the trace reads it: X and Y as the short images in core, and I.
+struct RowE {
+    emu::Real4 x;
+    emu::Real4 y;
+    std::int16_t intensity = 0;
+};
+
 // Reads row `row` of the UPIC, charging what the 44 would execute to fetch it.
-UpicPoint fetch(ArrayArea& area, const UpicArray& upic, int row, bool charge) {
+RowE fetch(ArrayArea& area, const UpicArray& upic, int row, bool charge) {
     if (charge) {
         area.supervisor().charge(row_profile);
         if (upic.row_address(row) % 4 != 0) {
             area.supervisor().charge(halfword_row_profile);
         }
     }
-    return upic.point(row);
+    const UpicArray::PointE e = upic.point_e(row);
+    return RowE{.x = e.x, .y = e.y, .intensity = upic.point(row).intensity};
 }
 
 void trace_upic(ArrayArea& area, ArrayHandle handle, const PictureOptions& options,
@@ -63,7 +84,7 @@ void trace_upic(ArrayArea& area, ArrayHandle handle, const PictureOptions& optio
     const int ha = upic.hinges_allowed();
     const int hu = upic.hinges_used();
     for (int row = ha + 2; options.flesh && row <= nu; ++row) {
-        const UpicPoint p = fetch(area, upic, row, charge);
+        const RowE p = fetch(area, upic, row, charge);
         // The first flesh row has no previous point: a move whatever its I.
         if (row == ha + 2 || p.intensity == 0) {
             sink.move(p.x, p.y);
@@ -73,23 +94,23 @@ void trace_upic(ArrayArea& area, ArrayHandle handle, const PictureOptions& optio
     }
     if (options.skeleton && hu == 1 && !options.flesh && nu >= ha + 2) {
         // A stick figure's end limb: its skeleton reference, pivot to the first flesh point.
-        const UpicPoint pivot = fetch(area, upic, UpicArray::pivot_row, charge);
-        const UpicPoint end = fetch(area, upic, ha + 2, charge);
+        const RowE pivot = fetch(area, upic, UpicArray::pivot_row, charge);
+        const RowE end = fetch(area, upic, ha + 2, charge);
         sink.move(pivot.x, pivot.y);
         sink.draw(end.x, end.y);
     }
     if (options.skeleton && hu > 1) {
         // R-U3: the vectors joining the pivot to the attachment points (layouts.md section 2).
-        const UpicPoint pivot = fetch(area, upic, UpicArray::pivot_row, charge);
+        const RowE pivot = fetch(area, upic, UpicArray::pivot_row, charge);
         for (int row = 3; row <= hu + 1; ++row) {
-            const UpicPoint a = fetch(area, upic, row, charge);
+            const RowE a = fetch(area, upic, row, charge);
             sink.move(pivot.x, pivot.y);
             sink.draw(a.x, a.y);
         }
     }
     if (options.hinge_markers) {
         for (int row = UpicArray::pivot_row; row <= hu + 1; ++row) {
-            const UpicPoint h = fetch(area, upic, row, charge);
+            const RowE h = fetch(area, upic, row, charge);
             if (h.intensity == 1) {
                 sink.marker(h.x, h.y);
             }
@@ -108,10 +129,12 @@ class LibrarySink final : public PictureSink {
 public:
     explicit LibrarySink(gfx::DisplayLibrary& library) : m_library(library) {}
     void viewport(const gfx::Viewport& viewport) override { m_library.set_viewport(viewport); }
-    void move(double x, double y) override { m_library.move(x, y); }
-    void draw(double x, double y) override { m_library.draw(x, y); }
-    void marker(double x, double y) override { m_library.marker(x, y); }
-    void text(double x, double y, std::string_view text) override { m_library.text(x, y, text); }
+    void move(emu::Real4 x, emu::Real4 y) override { m_library.move(x, y); }
+    void draw(emu::Real4 x, emu::Real4 y) override { m_library.draw(x, y); }
+    void marker(emu::Real4 x, emu::Real4 y) override { m_library.marker(x, y); }
+    void text(emu::Real4 x, emu::Real4 y, std::string_view text) override {
+        m_library.text(x, y, text);
+    }
 
 private:
     gfx::DisplayLibrary& m_library;
@@ -231,26 +254,50 @@ void trace_picture(ArrayArea& area, const Picture& picture, PictureSink& sink, b
     const std::string& title = picture.options.title;
     if (!title.empty()) {
         sink.viewport(face_viewport);
-        const double width = static_cast<double>(title.size()) * gfx::character_pitch_inches();
-        sink.text(-width / 2, title_top, title);
+        // X = -FLOAT(N) * PITCH / 2 on the unit (HER halves), the cells' tops at the constant.
+        Fpu4 unit(area.supervisor(), charge);
+        emu::Fpu& fpu = unit.fpu();
+        const emu::Real4 width = fpu.multiply(fpu.float_of(static_cast<std::int32_t>(title.size())),
+                                              emu::Real4::constant(gfx::character_pitch_inches()),
+                                              emu::Operand::storage);
+        sink.text(fpu.negate(fpu.halve(width)), emu::Real4::constant(title_top), title);
     }
 }
 
-gfx::Rect frame_cell(int index, const FrameGrid& grid) {
+gfx::Rect frame_cell(emu::Fpu& fpu, int index, const FrameGrid& grid) {
     if (index < 0 || index >= max_frames) {
         throw ArrayError("FMT12 has frames F1 to F16; there is no F" + std::to_string(index + 1));
     }
-    const int column = index % frame_columns;
-    const int row = index / frame_columns;
-    const double w = grid.area.width() / frame_columns;
-    const double h = grid.area.height() / (max_frames / frame_columns); // the rows
-    const double left = grid.area.left + column * w;
-    const double top = grid.area.top - row * h;
-    return gfx::Rect{.left = left, .bottom = top - h, .right = left + w, .top = top};
+    const auto corner = [](double v, const char* which) {
+        const emu::Real4 e = emu::Real4::constant(v);
+        if (e.to_double() != v) {
+            throw ArrayError(std::string("FMT12 frame area: its ") + which + " " +
+                             std::to_string(v) + " is not a REAL*4 value");
+        }
+        return e;
+    };
+    const emu::Real4 left = corner(grid.area.left, "left");
+    const emu::Real4 right = corner(grid.area.right, "right");
+    const emu::Real4 bottom = corner(grid.area.bottom, "bottom");
+    const emu::Real4 top = corner(grid.area.top, "top");
+    // W = (R - L) / 4, H = (T - B) / 4; the cell's left L + COLUMN * W, top T - ROW * H.
+    const emu::Real4 quarter = emu::Real4::constant(1.0 / frame_columns);
+    const emu::Real4 w =
+        fpu.multiply(fpu.subtract(fpu.load(right), left, emu::Operand::storage), quarter);
+    const emu::Real4 h =
+        fpu.multiply(fpu.subtract(fpu.load(top), bottom, emu::Operand::storage), quarter);
+    const emu::Real4 cell_left =
+        fpu.add(fpu.multiply(fpu.float_of(index % frame_columns), w), left, emu::Operand::storage);
+    const emu::Real4 cell_top =
+        fpu.subtract(fpu.load(top), fpu.multiply(fpu.float_of(index / frame_columns), h));
+    return gfx::Rect{.left = cell_left.to_double(),
+                     .bottom = fpu.subtract(cell_top, h).to_double(),
+                     .right = fpu.add(cell_left, w).to_double(),
+                     .top = cell_top.to_double()};
 }
 
-gfx::Viewport frame_viewport(int index, const FrameGrid& grid) {
-    return gfx::Viewport{.window = gfx::picture_area, .screen = frame_cell(index, grid)};
+gfx::Viewport frame_viewport(emu::Fpu& fpu, int index, const FrameGrid& grid) {
+    return gfx::Viewport{.window = gfx::picture_area, .screen = frame_cell(fpu, index, grid)};
 }
 
 void trace_frames(ArrayArea& area, std::span<const Picture> frames, const FrameGrid& grid,
@@ -259,14 +306,18 @@ void trace_frames(ArrayArea& area, std::span<const Picture> frames, const FrameG
     if (charge) {
         called.emplace(area, Group::trace);
     }
+    Fpu4 unit(area.supervisor(), charge);
+    emu::Fpu& fpu = unit.fpu();
+    const emu::Real4 inset = emu::Real4::constant(label_inset);
     for (std::size_t k = 0; k < frames.size(); ++k) {
         const int index = static_cast<int>(k);
-        sink.viewport(frame_viewport(index, grid));
+        const gfx::Rect cell = frame_cell(fpu, index, grid);
+        sink.viewport(gfx::Viewport{.window = gfx::picture_area, .screen = cell});
         trace_contents(area, frames[k], sink, charge);
         if (grid.labels) {
-            const gfx::Rect cell = frame_cell(index, grid);
             sink.viewport(face_viewport);
-            sink.text(cell.left + label_inset, cell.top - label_inset,
+            sink.text(fpu.add(emu::Real4::constant(cell.left), inset, emu::Operand::storage),
+                      fpu.subtract(emu::Real4::constant(cell.top), inset, emu::Operand::storage),
                       "F" + std::to_string(index + 1));
         }
     }

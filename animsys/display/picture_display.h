@@ -102,16 +102,17 @@ struct PictureReport {
     std::string text() const;
 };
 
-// Where a picture's contents go, in user inches: the 2250 library, or the film (film_output.h).
+// Where a picture's contents go, in user inches as REAL*4 values (the images read from the
+// arrays, or computed on the unit): the 2250 library, or the film (film_output.h).
 class PictureSink {
 public:
     virtual ~PictureSink() = default;
     virtual void viewport(const emu::graphics::Viewport& viewport) = 0;
-    virtual void move(double x, double y) = 0;
-    virtual void draw(double x, double y) = 0;
-    virtual void marker(double x, double y) = 0;
+    virtual void move(emu::Real4 x, emu::Real4 y) = 0;
+    virtual void draw(emu::Real4 x, emu::Real4 y) = 0;
+    virtual void marker(emu::Real4 x, emu::Real4 y) = 0;
     // Text whose first cell's top left is at (x, y), in the current viewport.
-    virtual void text(double x, double y, std::string_view text) = 0;
+    virtual void text(emu::Real4 x, emu::Real4 y, std::string_view text) = 0;
 };
 
 // Checks every array of the picture (live, UPIC form, intensities) and the title; ArrayError
@@ -123,9 +124,10 @@ void trace_picture(ArrayArea& area, const Picture& picture, PictureSink& sink, b
 // The FMT12 frames, cell by cell.
 void trace_frames(ArrayArea& area, std::span<const Picture> frames, const FrameGrid& grid,
                   PictureSink& sink, bool charge);
-// Cell k (0 = F1) of the grid, and the viewport that scales a frame into it.
-emu::graphics::Rect frame_cell(int index, const FrameGrid& grid = {});
-emu::graphics::Viewport frame_viewport(int index, const FrameGrid& grid = {});
+// Cell k (0 = F1) of the grid, and the viewport that scales a frame into it, computed in REAL*4
+// on fpu (the grid's corners must be REAL*4 values: ArrayError otherwise).
+emu::graphics::Rect frame_cell(emu::Fpu& fpu, int index, const FrameGrid& grid = {});
+emu::graphics::Viewport frame_viewport(emu::Fpu& fpu, int index, const FrameGrid& grid = {});
 
 class PictureDisplay {
 public:

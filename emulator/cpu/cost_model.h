@@ -279,6 +279,19 @@ protected:
     ~CpuCharger() = default;
 };
 
+// Charges nothing: for the host's look-ahead passes (a list counted before it is built, named in
+// docs/faithfulness.md), which run the same arithmetic as the charged pass but are not the
+// program's.
+class UnchargedAccount final : public CpuCharger {
+public:
+    explicit UnchargedAccount(const Model44CostModel& model) : m_model(model) {}
+    Ticks charge(Op, std::uint64_t = 1) override { return 0; }
+    const Model44CostModel& model() const noexcept override { return m_model; }
+
+private:
+    const Model44CostModel& m_model;
+};
+
 // Accumulates charged instructions: per-op counts and total emulated CPU time.
 // charge() is an array index, one multiply and two checked adds. Overflow of a count or of
 // the total throws std::overflow_error naming the op, and leaves the account unchanged.

@@ -4,7 +4,6 @@
 #include "emulator/graphics/display_library.h"
 
 #include "devices/display_2250/display_2250_font.h"
-#include "emulator/core/clip.h"
 #include "emulator/supervisor/channel_program.h"
 #include "emulator/text/ebcdic.h"
 
@@ -22,20 +21,12 @@ using Order = dev::Order;
 // CALL linkage of 44PS FORTRAN (as the CalComp library charges it).
 constexpr std::array call_profile{OpCount{Op::L, 3}, OpCount{Op::BALR, 1}, OpCount{Op::STM, 1},
                                   OpCount{Op::LM, 1}, OpCount{Op::BCR_taken, 1}};
-// One point, both axes: clear, load, viewport scale and offset, units and centre, fix, and the
-// scissor test (display_library.h).
-constexpr std::array coordinate_profile{
-    OpCount{Op::SDR, 2}, OpCount{Op::LE, 2}, OpCount{Op::ME, 4},
-    OpCount{Op::AE, 4},  OpCount{Op::AW, 2}, OpCount{Op::STD, 2},
-    OpCount{Op::L, 2},   OpCount{Op::CE, 4}, OpCount{Op::BC_not_taken, 4}};
 // Packing and storing one X,Y datum.
 constexpr std::array datum_profile{OpCount{Op::O, 1}, OpCount{Op::STH, 2}, OpCount{Op::LA, 1},
                                    OpCount{Op::C, 1}, OpCount{Op::BC_not_taken, 1}};
 constexpr std::array order_profile{OpCount{Op::LH, 1}, OpCount{Op::STH, 1}, OpCount{Op::LA, 1},
                                    OpCount{Op::C, 1}, OpCount{Op::BC_not_taken, 1}};
-// Cutting a vector to the scissor (Liang-Barsky, four edges), as the CalComp library charges.
-constexpr std::array clip_profile{OpCount{Op::DE, 4}, OpCount{Op::ME, 8}, OpCount{Op::AE, 8},
-                                  OpCount{Op::CE, 8}, OpCount{Op::BC_not_taken, 8}};
+// STPOS: the two arguments stored as the pen.
 constexpr std::array move_profile{OpCount{Op::LE, 2}, OpCount{Op::STE, 2}};
 // A marker's four ends from its centre.
 constexpr std::array marker_profile{OpCount{Op::AH, 2}, OpCount{Op::SH, 2}};
@@ -60,16 +51,6 @@ std::string hex(std::uint32_t v, int digits) {
 
 } // namespace
 
-std::int32_t to_units(double face_inches) {
-    return static_cast<std::int32_t>(std::floor(centre_units + units_per_inch * face_inches + 0.5));
-}
-
-bool clip_segment(const Rect& rect, double& x0, double& y0, double& x1, double& y1) {
-    return emu::clip_segment(
-        ClipRect{.left = rect.left, .bottom = rect.bottom, .right = rect.right, .top = rect.top},
-        x0, y0, x1, y1);
-}
-
 double character_pitch_inches() {
     return static_cast<double>(dev::Font2250::basic_pitch * units_per_raster_unit) / units_per_inch;
 }
@@ -89,7 +70,8 @@ bool ptext_drawable(std::uint8_t ebcdic) {
 
 DisplayLibrary::DisplayLibrary(Supervisor& supervisor, DeviceAddress display,
                                const dev::Display2250Instrument& instrument)
-    : m_supervisor(supervisor), m_display(display), m_instrument(instrument) {}
+    : m_supervisor(supervisor), m_display(display), m_instrument(instrument),
+      m_uncharged(supervisor.model()), m_fpu(supervisor), m_uncharged_fpu(m_uncharged) {}
 
 void DisplayLibrary::require_open(std::string_view call) const {
     if (!m_open) {
@@ -120,9 +102,9 @@ void DisplayLibrary::begin(std::uint32_t address, std::uint32_t capacity, GdsPas
     m_open = true;
     m_address = address;
     m_capacity = limit;
-    m_viewport = Viewport{};
     m_mode = Mode::none;
-    m_pen_x = m_pen_y = 0;
+    m_pen = ScreenPen{}; // the default viewport (its map a constant) and the pen at (0, 0)
+    m_viewport = Viewport{};
     m_beam_known = false;
     m_counts = GdsCounts{};
     charge(call_profile);
@@ -141,8 +123,8 @@ void DisplayLibrary::set_viewport(const Viewport& viewport) {
         throw GraphicsError("SGDSL: the screen rectangle is not on the 12 x 12 inch face");
     }
     charge(call_profile);
-    charge(move_profile);
     count_call();
+    m_pen.set_map(ViewportMap::compute(fpu(), viewport));
     m_viewport = viewport;
 }
 
@@ -212,7 +194,6 @@ void DisplayLibrary::position(std::int32_t x, std::int32_t y) {
     if (m_mode != Mode::vector && m_mode != Mode::point) {
         set_mode(Mode::vector);
     }
-    charge(coordinate_profile); // the start point is converted only when it must be stored
     emit_datum(x, y, true);
     ++m_counts.moves;
     m_beam_known = true;
@@ -231,91 +212,76 @@ void DisplayLibrary::vector_units(std::int32_t x0, std::int32_t y0, std::int32_t
     m_beam_y = y1;
 }
 
-void DisplayLibrary::move(double x, double y) {
+void DisplayLibrary::move(Real4 x, Real4 y) {
     require_open("STPOS");
     charge(call_profile);
     charge(move_profile);
     count_call();
-    m_pen_x = x;
-    m_pen_y = y;
+    m_pen.move(ShortPoint{.x = x, .y = y});
 }
 
-void DisplayLibrary::draw(double x, double y) {
+void DisplayLibrary::draw(Real4 x, Real4 y) {
     require_open("PLINE");
     charge(call_profile);
-    charge(coordinate_profile);
     count_call();
-    double x0 = m_viewport.map_x(m_pen_x), y0 = m_viewport.map_y(m_pen_y);
-    double x1 = m_viewport.map_x(x), y1 = m_viewport.map_y(y);
-    m_pen_x = x;
-    m_pen_y = y;
-    const Rect& s = m_viewport.screen;
-    if (!s.contains(x0, y0) || !s.contains(x1, y1)) {
-        charge(clip_profile);
+    bool cut = false;
+    const std::optional<UnitSegment> s = m_pen.draw(fpu(), ShortPoint{.x = x, .y = y}, cut);
+    if (cut) {
         ++m_counts.clipped;
-        if (!clip_segment(s, x0, y0, x1, y1)) {
-            return;
-        }
     }
-    vector_units(to_units(x0), to_units(y0), to_units(x1), to_units(y1));
+    if (s) {
+        vector_units(s->from.x, s->from.y, s->to.x, s->to.y);
+    }
 }
 
-// The part PPNT and MARKER share: the call charged, the pen moved, the point mapped to the
-// screen; false (counted as cut) when it falls outside the scissor.
-bool DisplayLibrary::pen_at(std::string_view call, double x, double y, double& fx, double& fy) {
+// The part PPNT and MARKER share: the call charged, the pen moved, its units; nullopt (counted
+// as cut) when it falls outside the scissor.
+std::optional<UnitPoint> DisplayLibrary::pen_at(std::string_view call, Real4 x, Real4 y) {
     require_open(call);
     charge(call_profile);
-    charge(coordinate_profile);
     count_call();
-    m_pen_x = x;
-    m_pen_y = y;
-    fx = m_viewport.map_x(x);
-    fy = m_viewport.map_y(y);
-    if (!m_viewport.screen.contains(fx, fy)) {
+    const std::optional<UnitPoint> u = m_pen.at(fpu(), ShortPoint{.x = x, .y = y});
+    if (!u) {
         ++m_counts.clipped;
-        return false;
     }
-    return true;
+    return u;
 }
 
-void DisplayLibrary::point(double x, double y) {
-    double fx = 0, fy = 0;
-    if (!pen_at("PPNT", x, y, fx, fy)) {
+void DisplayLibrary::point(Real4 x, Real4 y) {
+    const std::optional<UnitPoint> u = pen_at("PPNT", x, y);
+    if (!u) {
         return;
     }
     set_mode(Mode::point);
-    emit_datum(to_units(fx), to_units(fy), false);
+    emit_datum(u->x, u->y, false);
     ++m_counts.points;
     m_beam_known = true;
-    m_beam_x = to_units(fx);
-    m_beam_y = to_units(fy);
+    m_beam_x = u->x;
+    m_beam_y = u->y;
 }
 
-void DisplayLibrary::marker(double x, double y) {
-    double fx = 0, fy = 0;
-    if (!pen_at("MARKER", x, y, fx, fy)) {
+void DisplayLibrary::marker(Real4 x, Real4 y) {
+    const std::optional<UnitPoint> c = pen_at("MARKER", x, y);
+    if (!c) {
         return;
     }
     charge(marker_profile);
-    const std::int32_t u = to_units(fx), v = to_units(fy);
     const auto at = [](std::int32_t w) { return std::clamp(w, 0, face_units); };
-    vector_units(at(u - marker_half_units), v, at(u + marker_half_units), v);
-    vector_units(u, at(v - marker_half_units), u, at(v + marker_half_units));
+    vector_units(at(c->x - marker_half_units), c->y, at(c->x + marker_half_units), c->y);
+    vector_units(c->x, at(c->y - marker_half_units), c->x, at(c->y + marker_half_units));
     ++m_counts.markers;
 }
 
-void DisplayLibrary::text(double x, double y, std::string_view latin1) {
+void DisplayLibrary::text(Real4 x, Real4 y, std::string_view latin1) {
     require_open("PTEXT");
     charge(call_profile);
-    charge(coordinate_profile);
     count_call();
-    m_pen_x = x;
-    m_pen_y = y;
+    m_pen.move(ShortPoint{.x = x, .y = y});
     if (latin1.empty()) {
         return;
     }
-    const double fx = m_viewport.map_x(x), fy = m_viewport.map_y(y);
-    if (!face.contains(fx, fy)) {
+    const ShortPoint f = m_pen.map().map(fpu(), ShortPoint{.x = x, .y = y});
+    if (!short_inside(fpu(), face_short, f)) {
         throw GraphicsError("PTEXT '" + std::string(latin1) + "': its position is off the face");
     }
     for (std::size_t i = 0; i < latin1.size(); ++i) {
@@ -326,7 +292,7 @@ void DisplayLibrary::text(double x, double y, std::string_view latin1) {
                                 ") is not in the 2250's character set");
         }
     }
-    position(to_units(fx), to_units(fy));
+    position(to_units(fpu(), f.x), to_units(fpu(), f.y));
     set_mode(Mode::character);
     const auto n = static_cast<std::uint32_t>(latin1.size());
     reserve((n + 1) / 2 * 2);

@@ -37,18 +37,22 @@
 //   datum, the EBCDIC bytes padded to a halfword with X'00'.
 // - Hinge markers: a cross of two vectors 8 RU long (a positioning and a vector each way), the
 //   same size whatever the viewport's scale.
-// - The cost per point (docs/cost-model.md's instructions; the 44 has no float-to-fixed and no
-//   decimal instructions): per axis SDR (clear the long register), LE, ME and AE (the viewport),
-//   ME and AE (341 units an inch, 2046.5 for the centre and the rounding), AW of X'4E00...'
-//   (the unnormalised add that leaves the integer in the low word), STD and L; two CE and two
-//   BC for the scissor; a datum is packed and stored by O (the blank bit), STH twice, LA, C and
-//   BC (the buffer's end). An order costs LH, STH, LA, C, BC; a call the 44PS FORTRAN linkage.
-//   The arithmetic is done in host doubles: the 44's truncating short arithmetic could differ by
-//   one buffer unit (a quarter raster unit) in a tie.
+// - The arithmetic is the package's FORTRAN in REAL*4 on the Model 44's unit (emulator/hfp):
+//   SGDSL computes each axis's scale (screen width / window width, DER) and offset (screen
+//   left - window left x scale); a point is LE, ME scale, AE offset per axis; the scissor test
+//   four CE; units are ME 341, AE 2046.5 and IFIX (the unnormalised add of X'4E00...' that
+//   leaves the truncated integer in the low word, real4.h); the cut is the REAL*4 Liang-Barsky
+//   of emulator/hfp/short_clip.h. Each instruction is charged as it runs. A pen's face point and
+//   its units are kept from the call that computed them, so a polyline converts each point once.
+//   What is not floating point is charged by profile: a datum packed and stored by O (the blank
+//   bit), STH twice, LA, C and BC (the buffer's end); an order LH, STH, LA, C, BC; a call the
+//   44PS FORTRAN linkage. A viewport's corners are REAL*4 values (set_viewport refuses a corner
+//   with no exact short image: it was computed on the host).
 #pragma once
 
 #include "devices/display_2250/display_2250.h"
 #include "emulator/channel/device_address.h"
+#include "emulator/graphics/screen_pen.h"
 #include "emulator/supervisor/supervisor.h"
 
 #include <cstdint>
@@ -60,57 +64,10 @@
 
 namespace emu::graphics {
 
-// The mapping of table inches onto the 2250's buffer units (see the decisions above).
-inline constexpr std::int32_t units_per_inch = 341;
-inline constexpr std::int32_t centre_units = 2046;
-inline constexpr std::int32_t face_units = 4092; // +6 in: the last raster unit, 1023
-inline constexpr std::int32_t units_per_raster_unit = 4;
-inline constexpr std::int32_t marker_half_units = 16; // 4 RU each way
-
-// A rectangle in inches.
-struct Rect {
-    double left = 0;
-    double bottom = 0;
-    double right = 0;
-    double top = 0;
-    double width() const { return right - left; }
-    double height() const { return top - bottom; }
-    bool contains(double x, double y) const {
-        return x >= left && x <= right && y >= bottom && y <= top;
-    }
-    bool operator==(const Rect&) const = default;
-};
-
-inline constexpr Rect face{-6.0, -6.0, 6.0, 6.0};
-inline constexpr Rect picture_area{-6.0, -4.5, 6.0, 4.5};
-
-// The user's data window mapped onto a rectangle of the face (GSP's SDATL and SGDSL), which is
-// also the scissor rectangle (SSCIS).
-struct Viewport {
-    Rect window = picture_area; // user inches
-    Rect screen = picture_area; // face inches
-    double map_x(double x) const {
-        return screen.left + (x - window.left) * screen.width() / window.width();
-    }
-    double map_y(double y) const {
-        return screen.bottom + (y - window.bottom) * screen.height() / window.height();
-    }
-    bool operator==(const Viewport&) const = default;
-};
-
-// Face inches to buffer units: floor(2046 + 341 v + 0.5). Callers keep v on the face.
-std::int32_t to_units(double face_inches);
-// Cuts the segment to the rectangle (Liang-Barsky); false when nothing of it is inside.
-bool clip_segment(const Rect& rect, double& x0, double& y0, double& x1, double& y1);
 // The strokes of the character generator's basic size in face inches (the beam position is
 // the top left of a character cell, docs/display-2250.md "Characters").
 double character_pitch_inches();  // 14 RU
 double character_height_inches(); // 10 RU
-
-class GraphicsError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
 
 // The graphic data set would pass the end of its buffer. Nothing is stored past the end.
 class BufferOverflow : public GraphicsError {
@@ -189,17 +146,27 @@ public:
     void begin(std::uint32_t address, std::uint32_t capacity, GdsPass pass = GdsPass::store);
     void set_viewport(const Viewport& viewport);
     const Viewport& viewport() const { return m_viewport; }
+    // The calls take REAL*4 arguments, as the FORTRAN caller passes them; each double overload
+    // passes its arguments as REAL*4 constants (rounded as the compiler rounds).
+    //
     // STPOS: the pen to (x, y) user inches with the beam off (emitted when a vector needs it).
-    void move(double x, double y);
+    void move(Real4 x, Real4 y);
+    void move(double x, double y) { move(Real4::constant(x), Real4::constant(y)); }
     // A vector from the pen to (x, y), scissored; the pen ends at (x, y).
-    void draw(double x, double y);
+    void draw(Real4 x, Real4 y);
+    void draw(double x, double y) { draw(Real4::constant(x), Real4::constant(y)); }
     // PPNT: a point at (x, y), in point mode.
-    void point(double x, double y);
+    void point(Real4 x, Real4 y);
+    void point(double x, double y) { point(Real4::constant(x), Real4::constant(y)); }
     // A hinge marker centred at (x, y): dropped when the centre is outside the scissor.
-    void marker(double x, double y);
+    void marker(Real4 x, Real4 y);
+    void marker(double x, double y) { marker(Real4::constant(x), Real4::constant(y)); }
     // PTEXT: Latin-1 text, basic characters, the first cell's top left at (x, y). Each
     // character must be one the character generator draws, or a space.
-    void text(double x, double y, std::string_view latin1);
+    void text(Real4 x, Real4 y, std::string_view latin1);
+    void text(double x, double y, std::string_view latin1) {
+        text(Real4::constant(x), Real4::constant(y), latin1);
+    }
     // Closes the list with the transfer back to its start; returns its bytes.
     std::uint32_t end();
 
@@ -223,7 +190,9 @@ private:
     enum class Mode : std::uint8_t { none, vector, point, character };
 
     void require_open(std::string_view call) const;
-    bool pen_at(std::string_view call, double x, double y, double& fx, double& fy);
+    // The arithmetic unit of the pass: charging in a store pass, not in a count pass.
+    Fpu& fpu() { return m_pass == GdsPass::store ? m_fpu : m_uncharged_fpu; }
+    std::optional<UnitPoint> pen_at(std::string_view call, Real4 x, Real4 y);
     void charge(std::span<const OpCount> profile);
     void count_call();
     void reserve(std::uint32_t bytes);
@@ -237,6 +206,9 @@ private:
     Supervisor& m_supervisor;
     DeviceAddress m_display;
     const dev::Display2250Instrument& m_instrument;
+    UnchargedAccount m_uncharged;
+    Fpu m_fpu;
+    Fpu m_uncharged_fpu;
     std::uint32_t m_ccw = 0;
 
     bool m_open = false;
@@ -245,8 +217,7 @@ private:
     std::uint32_t m_capacity = 0;
     Viewport m_viewport{};
     Mode m_mode = Mode::none;
-    double m_pen_x = 0; // user inches
-    double m_pen_y = 0;
+    ScreenPen m_pen;
     bool m_beam_known = false; // the beam's place after the last datum (unknown after text)
     std::int32_t m_beam_x = 0; // buffer units
     std::int32_t m_beam_y = 0;

@@ -5,8 +5,8 @@
 #include "emulator/plotting/calcomp_library.h"
 
 #include "devices/plotter_835/plot_records.h"
-#include "emulator/core/clip.h"
 #include "emulator/core/error.h"
+#include "emulator/hfp/short_clip.h"
 #include "emulator/supervisor/channel_program.h"
 
 #include <array>
@@ -22,37 +22,21 @@ namespace {
 // registers, return.
 constexpr std::array call_profile{OpCount{Op::L, 3}, OpCount{Op::BALR, 1}, OpCount{Op::STM, 1},
                                   OpCount{Op::LM, 1}, OpCount{Op::BCR_taken, 1}};
-// One pen motion: test IPEN, then per axis: load, times FACTOR, plus origin, times units per
-// inch, fix by an unnormalised add of X'4E00...' (the 360 has no float-to-fixed instruction),
-// store and load the integer; range tests for the record's fields.
-constexpr std::array motion_profile{
-    OpCount{Op::L, 3},        OpCount{Op::LPR, 1},          OpCount{Op::C, 7},
-    OpCount{Op::BC_taken, 1}, OpCount{Op::BC_not_taken, 6}, OpCount{Op::LE, 2},
-    OpCount{Op::ME, 4},       OpCount{Op::AE, 2},           OpCount{Op::AW, 2},
-    OpCount{Op::STD, 2},      OpCount{Op::STE, 2}};
+// One pen motion, what is not floating point: the argument list and IPEN's tests (L 3, LPR,
+// C 3 and their branches); the arithmetic is on the unit (page_to).
+constexpr std::array motion_profile{OpCount{Op::L, 3}, OpCount{Op::LPR, 1}, OpCount{Op::C, 3},
+                                    OpCount{Op::BC_taken, 1}, OpCount{Op::BC_not_taken, 2}};
 // Packing one record word and storing it in the buffer.
 constexpr std::array record_profile{
     OpCount{Op::SLL, 2}, OpCount{Op::N, 2}, OpCount{Op::OR, 2},          OpCount{Op::ST, 1},
     OpCount{Op::A, 1},   OpCount{Op::C, 1}, OpCount{Op::BC_not_taken, 1}};
-// Cutting a segment to the fields' range (Liang-Barsky, four edges).
-constexpr std::array clip_profile{OpCount{Op::DE, 4}, OpCount{Op::ME, 8}, OpCount{Op::AE, 8},
-                                  OpCount{Op::CE, 8}, OpCount{Op::BC_not_taken, 8}};
-constexpr std::array factor_profile{OpCount{Op::LE, 1}, OpCount{Op::LTER, 1},
-                                    OpCount{Op::BC_not_taken, 1}, OpCount{Op::STE, 1}};
-constexpr std::array where_profile{OpCount{Op::LE, 4}, OpCount{Op::SE, 2}, OpCount{Op::DE, 2},
-                                   OpCount{Op::STE, 3}};
-// SYMBOL's set-up: SIN and COS of the angle (short polynomials), the grid unit.
-constexpr std::array symbol_setup_profile{OpCount{Op::LE, 4}, OpCount{Op::ME, 14},
-                                          OpCount{Op::AE, 10}, OpCount{Op::DE, 1},
-                                          OpCount{Op::STE, 4}};
-// Per character: fetch it, find its strokes, step the base along the baseline.
+// Per character, what is not floating point: fetch it, find its strokes, loop.
 constexpr std::array character_profile{OpCount{Op::IC, 1}, OpCount{Op::SLL, 1}, OpCount{Op::L, 2},
-                                       OpCount{Op::LA, 1}, OpCount{Op::AE, 2},  OpCount{Op::ME, 2},
-                                       OpCount{Op::BCT, 1}};
-// Per glyph point: rotate and scale the grid point.
-constexpr std::array glyph_point_profile{OpCount{Op::IC, 2}, OpCount{Op::SE, 2}, OpCount{Op::ME, 4},
-                                         OpCount{Op::AE, 2}, OpCount{Op::SE, 1}};
-// NUMBER: scale and round, then one digit at a time: times 10, fix, subtract, store.
+                                       OpCount{Op::LA, 1}, OpCount{Op::BCT, 1}};
+// Per glyph point: its two grid bytes fetched (IC 2); the rest on the unit.
+constexpr std::array glyph_point_profile{OpCount{Op::IC, 2}};
+// NUMBER: scale and round, then one digit at a time: times 10, fix, subtract, store (charged by
+// profile: the digits are the host's formatting, number_text).
 constexpr std::array number_setup_profile{OpCount{Op::LE, 2}, OpCount{Op::AE, 1},
                                           OpCount{Op::DE, 1}, OpCount{Op::CE, 2},
                                           OpCount{Op::LPER, 1}};
@@ -66,19 +50,27 @@ constexpr std::uint8_t write_command = 0x01;
 constexpr std::uint8_t write_tape_mark_command = 0x1F;
 constexpr std::uint32_t ccw_area_bytes = 16;
 
-// Liang-Barsky against the 14-bit field range; false when nothing is left.
-bool clip_to_fields(double& x0, double& y0, double& x1, double& y1) {
-    const double lo = dev::plot_field_min, hi = dev::plot_field_max;
-    return clip_segment(ClipRect{.left = lo, .bottom = lo, .right = hi, .top = hi}, x0, y0, x1, y1);
+// The library's REAL*4 constants.
+const ShortRect& field_range() {
+    static const ShortRect range = ShortRect::constant(dev::plot_field_min, dev::plot_field_min,
+                                                       dev::plot_field_max, dev::plot_field_max);
+    return range;
 }
+constexpr Real4 zero = Real4::from_bits(0x0000'0000);
+constexpr Real4 one = Real4::from_bits(0x4110'0000);
+constexpr Real4 half = Real4::from_bits(0x4080'0000);
+constexpr Real4 units_per_inch = Real4::from_bits(0x4319'0000); // 400 = X'190'
+constexpr Real4 continue_code = Real4::from_bits(0x433E'7000);  // 999 = X'3E7'
 
-bool in_fields(double v) {
-    return v >= dev::plot_field_min && v <= dev::plot_field_max;
+bool branch(Fpu& fpu, bool taken) {
+    fpu.account().charge(taken ? Op::BC_taken : Op::BC_not_taken);
+    return taken;
 }
 
 } // namespace
 
-CalCompPlotter::CalCompPlotter(Supervisor& supervisor) : m_supervisor(supervisor) {}
+CalCompPlotter::CalCompPlotter(Supervisor& supervisor)
+    : m_supervisor(supervisor), m_fpu(supervisor), m_library(m_fpu), m_factor(one) {}
 
 void CalCompPlotter::require_open(std::string_view call) const {
     if (!m_open) {
@@ -110,8 +102,8 @@ void CalCompPlotter::plots(std::uint32_t buffer_bytes, DeviceAddress device,
     m_device = device;
     m_destination = destination;
     m_open = true;
-    m_factor = 1;
-    m_origin_x = m_origin_y = m_pen_x = m_pen_y = m_text_x = m_text_y = 0;
+    m_factor = one;
+    m_origin_x = m_origin_y = m_pen_x = m_pen_y = m_text_x = m_text_y = zero;
     m_beam_x = m_beam_y = 0;
     m_level = dev::intensity_levels - 1;
     ++m_counters.calls;
@@ -170,38 +162,54 @@ void CalCompPlotter::emit_move_if_needed(std::int32_t x, std::int32_t y) {
     }
 }
 
-void CalCompPlotter::page_to(double px, double py, bool down) {
+std::int32_t CalCompPlotter::rounded(Real4 units) {
+    // LTER; BC; AE or SE 0.5; IFIX (which truncates toward zero): halves away from zero.
+    m_fpu.test(units);
+    const bool minus = branch(m_fpu, m_fpu.last().cc == 1);
+    return m_fpu.ifix(minus ? m_fpu.subtract(units, half, Operand::storage)
+                            : m_fpu.add(units, half, Operand::storage));
+}
+
+void CalCompPlotter::page_to(Real4 px, Real4 py, bool down) {
     m_supervisor.charge(motion_profile);
-    const double from_x = m_pen_x * plot_units_per_inch, from_y = m_pen_y * plot_units_per_inch;
-    m_pen_x = px;
-    m_pen_y = py;
+    const ShortPoint from{m_pen_x, m_pen_y};
+    m_pen_x = m_fpu.store(px);
+    m_pen_y = m_fpu.store(py);
     if (!down) {
         return; // the move is kept until a draw needs it (pen-up moves cost no film time)
     }
-    double x0 = from_x, y0 = from_y;
-    double x1 = px * plot_units_per_inch, y1 = py * plot_units_per_inch;
-    if (!in_fields(x0) || !in_fields(y0) || !in_fields(x1) || !in_fields(y1)) {
-        m_supervisor.charge(clip_profile);
+    // Page inches to plot units: LE, ME 400 an axis.
+    const auto units = [this](Real4 v) {
+        return m_fpu.multiply(m_fpu.load(v), units_per_inch, Operand::storage);
+    };
+    ShortPoint a{units(from.x), units(from.y)};
+    ShortPoint b{units(px), units(py)};
+    if (!short_inside(m_fpu, field_range(), a) || !short_inside(m_fpu, field_range(), b)) {
         ++m_counters.clipped_draws;
-        if (!clip_to_fields(x0, y0, x1, y1)) {
+        if (!short_clip_segment(m_fpu, field_range(), a, b)) {
             return;
         }
     }
-    const auto sx = static_cast<std::int32_t>(std::lround(x0));
-    const auto sy = static_cast<std::int32_t>(std::lround(y0));
+    const std::int32_t sx = rounded(a.x);
+    const std::int32_t sy = rounded(a.y);
     emit_move_if_needed(sx, sy);
-    const auto ex = static_cast<std::int32_t>(std::lround(x1));
-    const auto ey = static_cast<std::int32_t>(std::lround(y1));
+    const std::int32_t ex = rounded(b.x);
+    const std::int32_t ey = rounded(b.y);
     emit(dev::encode_record(dev::PlotRecord::draw(ex, ey)));
     m_beam_x = ex;
     m_beam_y = ey;
 }
 
-void CalCompPlotter::pen_to(double x, double y, bool down) {
-    page_to(m_origin_x + x * m_factor, m_origin_y + y * m_factor, down);
+void CalCompPlotter::pen_to(Real4 x, Real4 y, bool down) {
+    // ORIGIN + X * FACTOR: LE, ME, AE an axis.
+    const Real4 px = m_fpu.add(m_fpu.multiply(m_fpu.load(x), m_factor, Operand::storage),
+                               m_origin_x, Operand::storage);
+    const Real4 py = m_fpu.add(m_fpu.multiply(m_fpu.load(y), m_factor, Operand::storage),
+                               m_origin_y, Operand::storage);
+    page_to(px, py, down);
 }
 
-void CalCompPlotter::plot(double x, double y, int ipen) {
+void CalCompPlotter::plot(Real4 x, Real4 y, int ipen) {
     require_open("PLOT");
     m_supervisor.charge(call_profile);
     ++m_counters.calls;
@@ -225,92 +233,133 @@ void CalCompPlotter::plot(double x, double y, int ipen) {
     }
     pen_to(x, y, code == pen_down);
     if (ipen < 0) {
-        m_supervisor.charge(Op::STE, 2);
-        m_origin_x = m_pen_x;
-        m_origin_y = m_pen_y;
+        m_origin_x = m_fpu.store(m_pen_x);
+        m_origin_y = m_fpu.store(m_pen_y);
     }
 }
 
-void CalCompPlotter::factor(double fact) {
+void CalCompPlotter::factor(Real4 fact) {
     require_open("FACTOR");
     m_supervisor.charge(call_profile);
-    m_supervisor.charge(factor_profile);
     ++m_counters.calls;
-    if (fact > 0) {
-        m_factor = fact;
+    // LE; LTER; BC (a factor not above zero is ignored); STE.
+    m_fpu.test(m_fpu.load(fact));
+    if (!branch(m_fpu, m_fpu.last().cc != 2)) {
+        m_factor = m_fpu.store(fact);
     }
 }
 
 PlotterWhere CalCompPlotter::where() {
     require_open("WHERE");
     m_supervisor.charge(call_profile);
-    m_supervisor.charge(where_profile);
     ++m_counters.calls;
-    return PlotterWhere{.x_inches = (m_pen_x - m_origin_x) / m_factor,
-                        .y_inches = (m_pen_y - m_origin_y) / m_factor,
-                        .factor = m_factor};
+    // (PEN - ORIGIN) / FACTOR an axis, each stored, and FACTOR stored.
+    const auto axis = [this](Real4 pen, Real4 origin) {
+        return m_fpu.store(m_fpu.divide(m_fpu.subtract(m_fpu.load(pen), origin, Operand::storage),
+                                        m_factor, Operand::storage));
+    };
+    const Real4 x = axis(m_pen_x, m_origin_x);
+    const Real4 y = axis(m_pen_y, m_origin_y);
+    return PlotterWhere{.x_inches = x.to_double(),
+                        .y_inches = y.to_double(),
+                        .factor = m_fpu.store(m_factor).to_double()};
 }
 
-void CalCompPlotter::draw_glyph(const std::vector<GlyphPolyline>& lines, double base_x,
-                                double base_y, double unit, double cos_a, double sin_a, double cx,
-                                double cy) {
+CalCompPlotter::Rotation CalCompPlotter::rotation(Real4 height, int grid_units, int centre,
+                                                  Real4 angle_degrees) {
+    // A = ANGLE * (pi/180); S = SIN(A); C = COS(A); UNIT = HEIGHT / GRID; each stored.
+    static const Real4 radians_per_degree = Real4::constant(std::numbers::pi / 180);
+    const Real4 a = m_fpu.store(
+        m_fpu.multiply(m_fpu.load(angle_degrees), radians_per_degree, Operand::storage));
+    Rotation r;
+    r.sin = m_fpu.store(m_library.sin(a));
+    r.cos = m_fpu.store(m_library.cos(a));
+    r.unit = m_fpu.store(
+        m_fpu.divide(m_fpu.load(height), Real4::constant(grid_units), Operand::storage));
+    r.centre = Real4::constant(centre);
+    return r;
+}
+
+void CalCompPlotter::glyph_point(const GlyphPoint& g, Real4 base_x, Real4 base_y, const Rotation& r,
+                                 bool down) {
+    m_supervisor.charge(glyph_point_profile);
+    // GX = (FLOAT(IX) - CX) * UNIT, GY the same; X = BX + GX*C - GY*S, Y = BY + GX*S + GY*C.
+    const auto grid = [this, &r](int v) {
+        return m_fpu.multiply(m_fpu.subtract(m_fpu.float_of(v), r.centre, Operand::storage), r.unit,
+                              Operand::storage);
+    };
+    const Real4 gx = m_fpu.store(grid(g.x));
+    const Real4 gy = m_fpu.store(grid(g.y));
+    const auto turned = [this](Real4 base, Real4 p, Real4 pc, Real4 q, Real4 qc, bool plus) {
+        const Real4 first = m_fpu.multiply(m_fpu.load(p), pc, Operand::storage);
+        const Real4 second = m_fpu.multiply(m_fpu.load(q), qc, Operand::storage);
+        const Real4 sum = plus ? m_fpu.add(first, second) : m_fpu.subtract(first, second);
+        return m_fpu.add(sum, base, Operand::storage);
+    };
+    pen_to(turned(base_x, gx, r.cos, gy, r.sin, false), turned(base_y, gx, r.sin, gy, r.cos, true),
+           down);
+}
+
+void CalCompPlotter::draw_glyph(const std::vector<GlyphPolyline>& lines, Real4 base_x, Real4 base_y,
+                                const Rotation& r) {
     for (const auto& line : lines) {
         bool first = true;
         for (const GlyphPoint& g : line) {
-            m_supervisor.charge(glyph_point_profile);
-            const double gx = (g.x - cx) * unit, gy = (g.y - cy) * unit;
-            pen_to(base_x + gx * cos_a - gy * sin_a, base_y + gx * sin_a + gy * cos_a, !first);
+            glyph_point(g, base_x, base_y, r, !first);
             first = false;
         }
         if (line.size() == 1) {
-            pen_to(base_x + (line[0].x - cx) * unit * cos_a - (line[0].y - cy) * unit * sin_a,
-                   base_y + (line[0].x - cx) * unit * sin_a + (line[0].y - cy) * unit * cos_a,
-                   true);
+            glyph_point(line[0], base_x, base_y, r, true); // a dot: a draw of no length
         }
     }
 }
 
-void CalCompPlotter::symbol(double x, double y, double height, std::string_view text,
-                            double angle_degrees) {
+void CalCompPlotter::symbol(Real4 x, Real4 y, Real4 height, std::string_view text,
+                            Real4 angle_degrees) {
     require_open("SYMBOL");
     m_supervisor.charge(call_profile);
-    m_supervisor.charge(symbol_setup_profile);
     ++m_counters.calls;
-    const double bx0 = x == continue_text ? m_text_x : x;
-    const double by0 = y == continue_text ? m_text_y : y;
-    const double a = angle_degrees * std::numbers::pi / 180;
-    const double c = std::cos(a), s = std::sin(a);
-    const double unit = height / glyph_cap_units;
-    const double advance = unit * glyph_advance_units;
-    double bx = bx0, by = by0;
+    // X or Y 999. continues the last text: CE and BC each.
+    const bool continue_x =
+        branch(m_fpu, m_fpu.compare(x, continue_code, Operand::storage) == HfpCompare::equal);
+    const bool continue_y =
+        branch(m_fpu, m_fpu.compare(y, continue_code, Operand::storage) == HfpCompare::equal);
+    Real4 bx = continue_x ? m_text_x : x;
+    Real4 by = continue_y ? m_text_y : y;
+    const Rotation r = rotation(height, glyph_cap_units, 0, angle_degrees);
+    const Real4 advance = m_fpu.store(
+        m_fpu.multiply(m_fpu.load(r.unit), Real4::constant(glyph_advance_units), Operand::storage));
+    const Real4 step_x = m_fpu.store(m_fpu.multiply(m_fpu.load(advance), r.cos, Operand::storage));
+    const Real4 step_y = m_fpu.store(m_fpu.multiply(m_fpu.load(advance), r.sin, Operand::storage));
     for (const char ch : text) {
         m_supervisor.charge(character_profile);
         ++m_counters.characters;
         if (const auto glyph = character_glyph(ch)) {
-            draw_glyph(*glyph, bx, by, unit, c, s, 0, 0);
+            draw_glyph(*glyph, bx, by, r);
         }
-        bx += advance * c;
-        by += advance * s;
+        bx = m_fpu.store(m_fpu.add(m_fpu.load(bx), step_x, Operand::storage));
+        by = m_fpu.store(m_fpu.add(m_fpu.load(by), step_y, Operand::storage));
     }
     pen_to(bx, by, false);
     m_text_x = bx;
     m_text_y = by;
 }
 
-void CalCompPlotter::symbol(double x, double y, double height, int code, double angle_degrees,
+void CalCompPlotter::symbol(Real4 x, Real4 y, Real4 height, int code, Real4 angle_degrees,
                             int nchar) {
     require_open("SYMBOL");
     m_supervisor.charge(call_profile);
-    m_supervisor.charge(symbol_setup_profile);
     ++m_counters.calls;
-    const double cx = x == continue_text ? m_text_x : x;
-    const double cy = y == continue_text ? m_text_y : y;
+    const bool continue_x =
+        branch(m_fpu, m_fpu.compare(x, continue_code, Operand::storage) == HfpCompare::equal);
+    const bool continue_y =
+        branch(m_fpu, m_fpu.compare(y, continue_code, Operand::storage) == HfpCompare::equal);
+    const Real4 cx = continue_x ? m_text_x : x;
+    const Real4 cy = continue_y ? m_text_y : y;
     pen_to(cx, cy, nchar <= -2);
-    const double a = angle_degrees * std::numbers::pi / 180;
     if (const auto glyph = special_glyph(code)) {
         ++m_counters.characters;
-        draw_glyph(*glyph, cx, cy, height / special_units, std::cos(a), std::sin(a), special_centre,
-                   special_centre);
+        draw_glyph(*glyph, cx, cy, rotation(height, special_units, special_centre, angle_degrees));
     }
     pen_to(cx, cy, false); // the pen ends at the symbol's centre
     m_text_x = cx;
@@ -364,11 +413,14 @@ void CalCompPlotter::newpen(int pen) {
 void CalCompPlotter::frame() {
     require_open("FRAME");
     m_supervisor.charge(call_profile);
-    m_supervisor.charge(Op::STE, 4);
+    m_supervisor.charge(Op::SDR, 1);
     ++m_counters.calls;
     ++m_counters.frames;
     emit(dev::encode_record(dev::PlotRecord::advance_film(1)));
-    m_origin_x = m_origin_y = m_pen_x = m_pen_y = 0;
+    m_origin_x = m_fpu.store(zero);
+    m_origin_y = m_fpu.store(zero);
+    m_pen_x = m_fpu.store(zero);
+    m_pen_y = m_fpu.store(zero);
 }
 
 } // namespace emu::plotting

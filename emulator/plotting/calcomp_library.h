@@ -5,11 +5,15 @@
 // as that page recommends). It builds 835 plot records (devices/plotter_835/plot_records.h) in a
 // buffer in emulated core and ships each full buffer by a channel program: a Write CCW to the
 // 835 on line, or to a 2401 tape drive for the off-line plotter. The arithmetic a 360/44 FORTRAN
-// library would do is charged on the Model 44 cost model; docs/plotter-835.md gives the
-// reconstructed instruction counts per call.
+// library would do is computed in REAL*4 on the Model 44's unit (emulator/hfp), each instruction
+// charged as it runs, SIN and COS by the FORTRAN IV library; what is not floating point is
+// charged by the reconstructed profiles of docs/plotter-835.md ("CPU time"). The arguments are
+// REAL*4 as the caller passes them; each double overload passes REAL*4 constants.
 #pragma once
 
 #include "emulator/channel/device_address.h"
+#include "emulator/hfp/fortran_library.h"
+#include "emulator/hfp/real4.h"
 #include "emulator/plotting/symbol_font.h"
 #include "emulator/supervisor/supervisor.h"
 
@@ -71,17 +75,27 @@ public:
     void plots(std::uint32_t buffer_bytes, DeviceAddress device, PlotDestination destination);
     // CALL PLOT(X, Y, IPEN): 3 move, 2 draw, -3/-2 the same and then (X, Y) is the new origin,
     // 999 end of run (buffer flushed, END record, a tape mark on a plot tape), -999 end of frame.
-    void plot(double x, double y, int ipen);
+    void plot(Real4 x, Real4 y, int ipen);
+    void plot(double x, double y, int ipen) { plot(Real4::constant(x), Real4::constant(y), ipen); }
     // CALL FACTOR(FACT): later coordinates are multiplied by FACT (> 0; others are ignored).
-    void factor(double fact);
+    void factor(Real4 fact);
+    void factor(double fact) { factor(Real4::constant(fact)); }
     // CALL WHERE(RXPAGE, RYPAGE, RFACT).
     PlotterWhere where();
     // CALL SYMBOL(X, Y, HEIGHT, IBCD, ANGLE, NCHAR) with NCHAR >= 1: the text's characters,
     // HEIGHT inches high, ANGLE degrees anticlockwise; X or Y 999. continues the last text.
-    void symbol(double x, double y, double height, std::string_view text, double angle_degrees);
+    void symbol(Real4 x, Real4 y, Real4 height, std::string_view text, Real4 angle_degrees);
+    void symbol(double x, double y, double height, std::string_view text, double angle_degrees) {
+        symbol(Real4::constant(x), Real4::constant(y), Real4::constant(height), text,
+               Real4::constant(angle_degrees));
+    }
     // The same with NCHAR < 0: special symbol code centred at (X, Y), the pen up to it for
     // NCHAR = -1 and down (a line from the pen) for NCHAR <= -2.
-    void symbol(double x, double y, double height, int code, double angle_degrees, int nchar);
+    void symbol(Real4 x, Real4 y, Real4 height, int code, Real4 angle_degrees, int nchar);
+    void symbol(double x, double y, double height, int code, double angle_degrees, int nchar) {
+        symbol(Real4::constant(x), Real4::constant(y), Real4::constant(height), code,
+               Real4::constant(angle_degrees), nchar);
+    }
     // CALL NUMBER(X, Y, HEIGHT, FPN, ANGLE, NDEC): NDEC > 0 decimals; 0 rounded with a point;
     // -1 an integer; < -1 rounded to 10**(-NDEC-1) places before the point, no point.
     void number(double x, double y, double height, double fpn, double angle_degrees, int ndec);
@@ -96,22 +110,34 @@ public:
     std::uint32_t buffer_address() const { return m_buffer; }
     std::uint32_t buffer_bytes() const { return m_capacity; }
 
-    // The text NUMBER draws for fpn and ndec (host formatting of CalComp's rules).
+    // The text NUMBER draws for fpn and ndec (host formatting of CalComp's rules: the one
+    // arithmetic of the library not done on the unit, docs/faithfulness.md).
     static std::string number_text(double fpn, int ndec);
 
 private:
     void require_open(std::string_view call) const;
-    void pen_to(double x, double y, bool down); // user inches, origin-relative, before FACTOR
-    void page_to(double px, double py, bool down);
+    void pen_to(Real4 x, Real4 y, bool down); // user inches, origin-relative, before FACTOR
+    void page_to(Real4 px, Real4 py, bool down);
+    std::int32_t rounded(Real4 units); // to the nearest integer, halves away from zero
     void emit_move_if_needed(std::int32_t x, std::int32_t y);
     void emit(std::uint32_t word);
     void ship();
     void ship_tape_mark();
     // Strokes of a glyph: grid point (gx, gy) is at base + rotation((gx - cx, gy - cy) * unit).
-    void draw_glyph(const std::vector<GlyphPolyline>& lines, double base_x, double base_y,
-                    double unit, double cos_a, double sin_a, double cx, double cy);
+    struct Rotation {
+        Real4 unit;
+        Real4 cos;
+        Real4 sin;
+        Real4 centre; // cx = cy, in grid units
+    };
+    Rotation rotation(Real4 height, int grid_units, int centre, Real4 angle_degrees);
+    void draw_glyph(const std::vector<GlyphPolyline>& lines, Real4 base_x, Real4 base_y,
+                    const Rotation& r);
+    void glyph_point(const GlyphPoint& g, Real4 base_x, Real4 base_y, const Rotation& r, bool down);
 
     Supervisor& m_supervisor;
+    Fpu m_fpu;
+    FortranLibrary m_library;
     bool m_open = false;
     DeviceAddress m_device{};
     PlotDestination m_destination = PlotDestination::on_line;
@@ -119,13 +145,13 @@ private:
     std::uint32_t m_capacity = 0;
     std::uint32_t m_fill = 0;
     std::uint32_t m_ccw = 0;
-    double m_factor = 1;
-    double m_origin_x = 0; // page inches
-    double m_origin_y = 0;
-    double m_pen_x = 0; // page inches
-    double m_pen_y = 0;
-    double m_text_x = 0; // where the next SYMBOL continues, user inches
-    double m_text_y = 0;
+    Real4 m_factor;
+    Real4 m_origin_x; // page inches
+    Real4 m_origin_y;
+    Real4 m_pen_x; // page inches
+    Real4 m_pen_y;
+    Real4 m_text_x; // where the next SYMBOL continues, user inches
+    Real4 m_text_y;
     std::int32_t m_beam_x = 0; // where the 835's beam is (plot units), as the records left it
     std::int32_t m_beam_y = 0;
     std::uint8_t m_level = 3;

@@ -8,7 +8,10 @@
 # array area while the PLAY pass records, 3544 bytes more at most), so the printing has one more
 # line on the 1403 and takes 57.285 ms longer; the PLAY pass's extra CPU (its chain walks step
 # over *BLDIR) is absorbed by its waits for the 24-a-second clock, but FILM's segment read
-# starts elsewhere in the pack's turn: 4.995 ms sooner (389.866 to 384.871 ms of loads).
+# starts elsewhere in the pack's turn: 4.995 ms sooner (389.866 to 384.871 ms of loads). Then
+# 215290.920 ms: the 2250 and CalComp packages compute on the emulated unit (616 ms more CPU);
+# the FILM pass ends 28 turns of the pack later, and FILM's read starts 1.419 ms later in its
+# turn (386.290 ms of loads).
 # -DM44=path of m44, -DWORK=a scratch directory.
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
@@ -35,7 +38,7 @@ foreach(i RANGE 1 6)
   list(GET rows ${i} row)
   string(REGEX MATCHALL "[^ ]+" fields "${row}")
   string(JOIN " " got ${fields})
-  if(NOT got STREQUAL "${area} 0 1 1 1 1 1 0 1 6 384.871 214590.920 ${arrays} 44664")
+  if(NOT got STREQUAL "${area} 0 1 1 1 1 1 0 1 6 386.290 215290.920 ${arrays} 44664")
     message(FATAL_ERROR "the row at ${area}: '${row}'")
   endif()
   math(EXPR area "${area} + 8192")

@@ -69,7 +69,9 @@ TEST(FilmOutput, TheFilmFrameHasTheStrokesOfThe2250Picture) {
     EXPECT_EQ(plotted.draws, shown.vectors);
     EXPECT_EQ(plotted.clipped, shown.clipped);
     // The tracing and its one call (trace_picture, from FILM down to SEQ's routine).
-    EXPECT_EQ(plotted.cpu_ns, 3'776'490 + test::Area::linkage_ns_of(*t.installation.machine));
+    // The 2250's REAL*4 map, scissor and units for every point, FLOAT(U) / 400. for each PLOT
+    // argument, and the CalComp library's own arithmetic (plot_library_test's listing).
+    EXPECT_EQ(plotted.cpu_ns, 7'109'840 + test::Area::linkage_ns_of(*t.installation.machine));
     const auto& film = frames[0].strokes;
     ASSERT_EQ(film.size(), screen.size());
     ASSERT_EQ(screen.size(), shown.strokes);

@@ -84,7 +84,10 @@ TEST(PictureDisplay, RU1AOneLineUpicIsTheExpectedBufferAndStroke) {
     // The 2250's buffer holds the same 16 bytes after the Write channel program.
     const auto device_buffer = t.device.buffer();
     EXPECT_EQ(Bytes(device_buffer.begin(), device_buffer.begin() + 16), Bytes(t.buffer_bytes(16)));
-    EXPECT_EQ(r.cpu_ns, 484'920 + test::Area::linkage_ns_of(*t.installation.machine)); // + the call
+    // Reading core, the orders and data, and the package's REAL*4 arithmetic on the unit: SGDSL's
+    // scale and offset (DER, MER, SER an axis), each point mapped (LE, ME, AE), tested (4 CE)
+    // and converted (ME, AE, IFIX an axis); + the call.
+    EXPECT_EQ(r.cpu_ns, 577'280 + test::Area::linkage_ns_of(*t.installation.machine));
     EXPECT_EQ(r.load_ns, 80'500); // 16 bytes at a microsecond a byte, and 64.5 us every load takes
     EXPECT_EQ(r.regeneration_ns, 52'140);
     EXPECT_EQ(r.refresh_period_ns, 25 * emu::ns_per_ms);
@@ -217,12 +220,14 @@ TEST(PictureDisplay, RV5SixteenFramesFillTheFmt12Grid) {
     EXPECT_EQ(r.vectors, 16U);
     const auto& strokes = t.device.last_regeneration().strokes;
     ASSERT_EQ(strokes.size(), 16U);
+    emu::CpuAccount account(t.supervisor.model());
+    emu::Fpu fpu(account);
     for (int k = 0; k < 16; ++k) {
         // FMT12 cell k: 3 x 2.25 in, F1-F4 across the top row; the frame at a quarter scale
         // about the cell's centre, so the line from -4 to +4 in runs from 0.5 to 2.5 in into it.
         const double left = -6.0 + 3.0 * (k % 4);
         const double top = 4.5 - 2.25 * (k / 4);
-        EXPECT_EQ(frame_cell(k), (gfx::Rect{left, top - 2.25, left + 3.0, top}));
+        EXPECT_EQ(frame_cell(fpu, k), (gfx::Rect{left, top - 2.25, left + 3.0, top}));
         EXPECT_EQ(strokes[k].x0, raster(left + 0.5)) << "F" << k + 1;
         EXPECT_EQ(strokes[k].x1, raster(left + 2.5)) << "F" << k + 1;
         EXPECT_EQ(strokes[k].y0, raster(top - 1.125)) << "F" << k + 1;
@@ -234,7 +239,7 @@ TEST(PictureDisplay, RV5SixteenFramesFillTheFmt12Grid) {
     EXPECT_EQ(labelled.vectors, 16U);
     frames.push_back(frames.front());
     EXPECT_THROW(t.display.show_frames("DASH17", frames), ArrayError);
-    EXPECT_THROW(frame_cell(16), ArrayError);
+    EXPECT_THROW(frame_cell(fpu, 16), ArrayError);
 }
 
 TEST(PictureDisplay, RV5AFrameIsCutToItsCell) {
@@ -248,6 +253,18 @@ TEST(PictureDisplay, RV5AFrameIsCutToItsCell) {
     const auto& s = t.device.last_regeneration().strokes.at(0);
     EXPECT_EQ(s.x0, raster(-6.0));
     EXPECT_EQ(s.x1, raster(-3.0));
+}
+
+TEST(PictureDisplay, RV5AGridWhoseCornerIsNoShortValueIsRefused) {
+    Rig t;
+    emu::CpuAccount account(t.supervisor.model());
+    emu::Fpu fpu(account);
+    FrameGrid grid;
+    grid.area.left = -5.9; // no exact short image: the cells would be computed from a rounding
+    EXPECT_THROW(frame_cell(fpu, 0, grid), ArrayError);
+    // A grid of short values: cells a quarter of it, computed on the unit (FLOAT, MER, AE).
+    grid.area = gfx::Rect{-4.0, -3.0, 4.0, 3.0};
+    EXPECT_EQ(frame_cell(fpu, 5, grid), (gfx::Rect{-2.0, 0.0, 0.0, 1.5}));
 }
 
 TEST(PictureDisplay, APictureTooBigForTheBufferIsRefusedAndCoreIsUnchanged) {
@@ -286,7 +303,7 @@ TEST(PictureDisplay, RV4TwoThousandLongVectorsFlickerAndTwentyDoNot) {
         EXPECT_EQ(r->flicker, r->refresh_period_ns > t.device.config().flicker_period_ns);
         EXPECT_EQ(r->refresh_period_ns, std::max(r->regeneration_ns, 25 * emu::ns_per_ms));
     }
-    // A hundred times the vectors: 96 times the regeneration, 90 times the CPU time; the loads
+    // A hundred times the vectors: 96 times the regeneration, 89 times the CPU time; the loads
     // are 92 and 8,012 bytes at a microsecond a byte, and 64.5 us each.
     EXPECT_EQ(r20.regeneration_ns, 1'921'526);
     EXPECT_EQ(r2000.regeneration_ns, 184'544'846);
@@ -294,8 +311,8 @@ TEST(PictureDisplay, RV4TwoThousandLongVectorsFlickerAndTwentyDoNot) {
     EXPECT_EQ(r2000.load_ns, 8'076'500);
     // Each with its one call of trace_picture.
     const emu::Ticks call = test::Area::linkage_ns_of(*t.installation.machine);
-    EXPECT_EQ(r20.cpu_ns, 3'288'660 + call);
-    EXPECT_EQ(r2000.cpu_ns, 296'249'460 + call);
+    EXPECT_EQ(r20.cpu_ns, 3'675'520 + call);
+    EXPECT_EQ(r2000.cpu_ns, 327'326'320 + call);
 }
 
 TEST(PictureDisplay, APictureShownTwiceGivesTheSameBytesAndTimes) {

@@ -71,7 +71,9 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
     };
     const std::vector<Shown> shown{
         {"RUN", 1, 62'751'390, 350, 414'500, 1'077'246},
-        {"RUN", 8, 154'733'000, 350, 414'500, 1'106'565},
+        // RUN 8: one endpoint 1 buffer unit lower than host double arithmetic gave (2 bytes of
+        // the frame; docs/faithfulness.md, "The animation system's arithmetic").
+        {"RUN", 8, 154'733'000, 350, 414'500, 1'106'473},
         {"RUN", 15, 164'726'060, 350, 414'500, 1'086'933},
         {"WOMRUN", 1, 63'636'660, 380, 444'500, 1'191'801},
         {"WOMRUN", 8, 156'634'470, 380, 444'500, 1'222'034},
@@ -125,7 +127,8 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
     // FILM over PLAY, then REPORT over LOAD and SEQ) and none comes back to a segment it left.
     // (FILM's and REPORT's times moved when the deck scan and the decodes were charged, FILM's
     // again when the PLAY pass made and freed *BLDIR (two more root entries, one more of PLAY's,
-    // the open): their reads begin at other angles of the pack.)
+    // the open), and when the packages' arithmetic went onto the unit: their reads begin at other
+    // angles of the pack.)
     // The root was read from the 2540's binary deck (270 cards, a card cycle each) when the
     // libraries were formatted, before the system pack held it; the others from the pack.
     // MEASURE is not called by this job.
@@ -135,9 +138,9 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
         "MAP      -        X'0D658'   4240 BYTES       1 ENTRIES   1 LOADS     51.314 MS",
         "SEQ      -        X'0A000'  16080 BYTES    1501 ENTRIES   1 LOADS     99.939 MS",
         "PLAY     SEQ      X'0DED0'   6960 BYTES      20 ENTRIES   1 LOADS     25.000 MS",
-        "FILM     SEQ      X'0DED0'   5040 BYTES       8 ENTRIES   1 LOADS     90.546 MS",
+        "FILM     SEQ      X'0DED0'   5040 BYTES       8 ENTRIES   1 LOADS     93.270 MS",
         "MEASURE  SEQ      X'0DED0'   4480 BYTES       0 ENTRIES   0 LOADS      0.000 MS",
-        "REPORT   -        X'0A000'   2600 BYTES       1 ENTRIES   1 LOADS     47.924 MS"};
+        "REPORT   -        X'0A000'   2600 BYTES       1 ENTRIES   1 LOADS     58.484 MS"};
     EXPECT_EQ(r.segments, segments);
     // The report on the 1403: the frame table and the core map.
     const std::string paper = job.t.paper.str();

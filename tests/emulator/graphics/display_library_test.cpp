@@ -3,6 +3,7 @@
 // (docs/display-2250.md, "Orders"), the count pass, the buffer's end, scissoring, text, and
 // the load and regeneration figures from the device.
 #include "emulator/graphics/display_library.h"
+#include "emulator/graphics/screen_pen.h"
 #include "tests/support/test_installation.h"
 
 #include <cstdint>
@@ -38,6 +39,44 @@ TEST(DisplayLibrary, ThePictureAreaIsCentredOnTheFace) {
     EXPECT_EQ(to_units(4.5), 3581);
     EXPECT_EQ(to_units(-4.5) / 4, 128);
     EXPECT_EQ(to_units(4.5) / 4, 895);
+}
+
+TEST(DisplayLibrary, TheConstantsAreTheCompilersImages) {
+    EXPECT_EQ(units_per_inch_short, Real4::constant(341.0));
+    EXPECT_EQ(centre_and_half_short, Real4::constant(2046.5));
+    EXPECT_EQ(face_short.left, Real4::constant(-6.0));
+    EXPECT_EQ(face_short.top, Real4::constant(6.0));
+    const ViewportMap m = default_viewport_map();
+    EXPECT_EQ(m.scale_x, Real4::constant(1.0));
+    EXPECT_EQ(m.offset_y, Real4::constant(0.0));
+    EXPECT_EQ(m.screen.bottom, Real4::constant(-4.5));
+}
+
+TEST(DisplayLibrary, UnitsAreConvertedOnTheUnitAndTruncateTowardZero) {
+    emu::test::TestInstallation installation;
+    Fpu fpu(installation.machine->supervisor());
+    // Exact wherever 341 v is: every positive face coordinate (the truncated product keeps 12
+    // bits of fraction, and 0.5 is among them, so the rounding by + 0.5 sees the same half).
+    EXPECT_EQ(to_units(fpu, Real4::constant(0.5)), 2217);
+    EXPECT_EQ(to_units(fpu, Real4::constant(6.0)), 4092);
+    EXPECT_EQ(to_units(fpu, Real4::constant(-6.0)), 0);
+    // A negative one: V = X'C1101205' = -1.01205 (hex) = -1.004399...; 341 V = -342.500160...
+    // exactly, so floor(2046.5 + 341 V) = floor(1703.99984) = 1703. ME keeps six digits of the
+    // magnitude, X'156.800' (the fraction .500160... is .800A9 in hex): -342.5, and 2046.5 -
+    // 342.5 = 1704.0, IFIX 1704: one buffer unit above the exact value.
+    const Real4 v = Real4::from_bits(0xC110'1205);
+    EXPECT_EQ(to_units(v.to_double()), 1703);
+    EXPECT_EQ(to_units(fpu, v), 1704);
+}
+
+TEST(DisplayLibrary, AViewportCornerThatIsNoShortValueIsRefused) {
+    Rig t;
+    t.library.begin(t.buffer, 256);
+    // 0.1 has no exact short image: a corner computed on the host, not by the program.
+    EXPECT_THROW(
+        t.library.set_viewport(Viewport{.window = {-6.0, -4.5, 0.1, 4.5}, .screen = picture_area}),
+        GraphicsError);
+    EXPECT_EQ(t.library.viewport(), Viewport{}); // the old one stands
 }
 
 TEST(DisplayLibrary, APolylineIsOnePositioningAndOneAbsoluteVectorAPoint) {

@@ -109,8 +109,22 @@ TEST(CalCompLibrary, EmulatedTimeOfAKnownPlot) {
     EXPECT_EQ(p.counters().buffers_shipped, 1u);
     // The request waits for the 12 bytes through the channel and the plotting.
     EXPECT_EQ(p.counters().io_wait_ns, plotting + 107'250);
-    EXPECT_EQ(rig.supervisor().cpu().total_ns() - cpu_before, 699'690);
-    EXPECT_EQ(rig.supervisor().cpu().count(emu::Op::ME), 16u);
+    // The arithmetic on the unit, by hand: each PLOT's ORIGIN + X * FACTOR (LE, ME, AE an axis)
+    // and the pen stored (STE 2); each of the two draws both ends in plot units (LE, ME 400 each
+    // of 4 values), the two ends tested against the fields (CE 4 each), and the 4 values rounded
+    // (LTER, BC, AE 0.5, then IFIX: SDR, LE, LPER, AW, STD, L, TM, BC).
+    const emu::CpuAccount& cpu = rig.supervisor().cpu();
+    EXPECT_EQ(cpu.count(emu::Op::ME), 4u * 2 + 2 * 4);
+    EXPECT_EQ(cpu.count(emu::Op::AE), 4u * 2 + 2 * 4);
+    EXPECT_EQ(cpu.count(emu::Op::LE), 4u * 2 + 2 * 4 + 2 * 4);
+    EXPECT_EQ(cpu.count(emu::Op::STE), 4u * 2);
+    EXPECT_EQ(cpu.count(emu::Op::CE), 2u * 2 * 4);
+    EXPECT_EQ(cpu.count(emu::Op::LTER), 2u * 4);
+    EXPECT_EQ(cpu.count(emu::Op::AW), 2u * 4);
+    EXPECT_EQ(cpu.count(emu::Op::LPER), 2u * 4);
+    EXPECT_EQ(cpu.count(emu::Op::DE), 0u);
+    // With the linkage, the calls' profiles, the records and the supervisor's I/O path.
+    EXPECT_EQ(cpu.total_ns() - cpu_before, 884'090);
     EXPECT_FALSE(p.open());
     EXPECT_THROW(p.plot(1, 1, 2), std::logic_error);
 }
