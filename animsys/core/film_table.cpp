@@ -3,6 +3,7 @@
 // refreshed from it when the film is read, so set_addresses rewrites them in place.
 #include "animsys/core/film_table.h"
 
+#include "animsys/core/core_charges.h"
 #include "animsys/core/routines.h"
 
 #include "emulator/core/error.h"
@@ -87,7 +88,10 @@ FilmTable FilmTable::load(ArrayArea& area, std::string_view film,
 }
 
 int FilmTable::add(const FilmScene& scene) {
+    const Entry called(area(), Group::array_io);
+    charges::header(area());
     const std::vector<std::uint8_t> row = encode_row(scene, what());
+    charges::row_store(area(), static_cast<std::uint32_t>(row.size()));
     const int r = rows_used() + 1;
     make_room(r);
     write_rows(r, row);
