@@ -436,7 +436,7 @@ std::vector<std::uint8_t> ChannelVolumeStore::read_data(std::uint16_t cylinder, 
 
 IoResult ChannelVolumeStore::read_into(std::uint16_t cylinder, std::uint16_t head,
                                        std::uint8_t first, std::span<const std::uint16_t> lengths,
-                                       std::uint32_t address) {
+                                       std::uint32_t address, std::uint16_t exact) {
     if (lengths.empty() || lengths.size() > max_records) {
         throw InputError(where(m_address, cylinder, head) + ": " + std::to_string(lengths.size()) +
                          " records asked in one program (1 to " + std::to_string(max_records) +
@@ -449,7 +449,8 @@ IoResult ChannelVolumeStore::read_into(std::uint16_t cylinder, std::uint16_t hea
     std::uint32_t at = address;
     for (std::size_t i = 0; i < lengths.size(); ++i) {
         const bool last = i + 1 == lengths.size();
-        program.add(read_data_command, at, static_cast<std::uint8_t>(sli | (last ? 0 : cc)),
+        const std::uint8_t length_flag = exact != 0 && lengths[i] == exact ? 0 : sli;
+        program.add(read_data_command, at, static_cast<std::uint8_t>(length_flag | (last ? 0 : cc)),
                     lengths[i]);
         at += lengths[i];
     }

@@ -42,8 +42,11 @@ public:
     // onwards, lengths[i] bytes of record first+i (fewer than the record holds is allowed: SLI):
     // one channel program, Seek, Search ID Equal, TIC, then command-chained Read Data CCWs, each
     // reading the record after the last. How a loader reads a program into its load address.
+    // A CCW whose count is `exact` (non-zero) is issued without SLI, so a record of any other
+    // length ends the program with incorrect length (an InputError naming the record).
     IoResult read_into(std::uint16_t cylinder, std::uint16_t head, std::uint8_t first,
-                       std::span<const std::uint16_t> lengths, std::uint32_t address);
+                       std::span<const std::uint16_t> lengths, std::uint32_t address,
+                       std::uint16_t exact = 0);
 
     std::uint64_t programs() const { return m_programs; }
     Ticks io_ns() const { return m_io_ns; }

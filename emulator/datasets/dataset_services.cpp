@@ -172,7 +172,26 @@ DatasetServices::where(const Open& open, std::uint32_t block) const {
 emu::dasd::Bytes DatasetServices::read_block(DatasetHandle handle, std::uint32_t block) {
     const Open& open = opened(handle);
     const auto [cylinder, head, record] = where(open, block);
-    return open.on->store->read_data(cylinder, head, record, open.blksize);
+    emu::dasd::Bytes data = open.on->store->read_data(cylinder, head, record, open.blksize);
+    // Block access takes every block of a fixed-block dataset as BLKSIZE long (append_blocks
+    // writes no other); one that is not (a truncated FB block, a damaged or foreign pack) is
+    // refused here, before a caller indexes into it.
+    if (fixed(open) && data.size() != open.blksize) {
+        throw InputError("dataset " + open.dsname + ": block " + std::to_string(block) + " has " +
+                         std::to_string(data.size()) + " bytes; its DSCB says " +
+                         format_text(open));
+    }
+    return data;
+}
+
+bool DatasetServices::fixed(const Open& open) {
+    return (open.info.f1.recfm & emu::dasd::recfm_format_mask) == emu::dasd::recfm_f;
+}
+
+std::string DatasetServices::format_text(const Open& open) {
+    const bool blocked = (open.info.f1.recfm & emu::dasd::recfm_blocked) != 0;
+    return std::string("RECFM ") + (blocked ? "FB" : "F") + ", BLKSIZE " +
+           std::to_string(open.blksize);
 }
 
 void DatasetServices::write_block(DatasetHandle handle, std::uint32_t block,
@@ -326,7 +345,19 @@ IoResult DatasetServices::read_into(DatasetHandle handle, std::uint32_t first, s
             ++block;
             ++r;
         }
-        result = open.on->store->read_into(cylinder, head, record, lengths, address);
+        // A whole block of a fixed-block dataset is read without SLI: a record of any other
+        // length ends the program with incorrect length, instead of leaving core half read.
+        const std::uint16_t exact = fixed(open) ? open.blksize : 0;
+        try {
+            result = open.on->store->read_into(cylinder, head, record, lengths, address, exact);
+        } catch (const InputError& e) {
+            const auto from = static_cast<std::uint32_t>(block - lengths.size());
+            const std::string blocks = from + 1 == block ? "block " + std::to_string(from)
+                                                         : "blocks " + std::to_string(from) + "-" +
+                                                               std::to_string(block - 1);
+            throw InputError("dataset " + open.dsname + ": " + blocks + " (" + format_text(open) +
+                             "): " + e.what());
+        }
         for (const std::uint16_t n : lengths) {
             address += n;
         }

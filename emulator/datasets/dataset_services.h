@@ -53,12 +53,14 @@ public:
     // Blocks written, from the dataset's last-block pointer (DS1LSTAR).
     std::uint32_t blocks(DatasetHandle handle) const;
     // Reads or rewrites block n (0 first) in place: one channel program each (Seek, Search ID
-    // Equal, TIC, Read Data / Write Data). A block past the end is an InputError naming it.
+    // Equal, TIC, Read Data / Write Data). A block past the end is an InputError naming it, and
+    // so is a block of a RECFM F or FB dataset whose length is not BLKSIZE (naming both lengths).
     emu::dasd::Bytes read_block(DatasetHandle handle, std::uint32_t block);
     void write_block(DatasetHandle handle, std::uint32_t block, const emu::dasd::Bytes& data);
     // Blocks first.. read straight into core at `address` onwards, `bytes` in all (the last
     // block may be read in part): one channel program a track (ChannelVolumeStore::read_into).
-    // Returns the result of the last program.
+    // Returns the result of the last program. In a RECFM F or FB dataset a block read whole that is
+    // not BLKSIZE long is an InputError naming the dataset, the blocks and the lengths.
     IoResult read_into(DatasetHandle handle, std::uint32_t first, std::uint32_t bytes,
                        std::uint32_t address);
     // Adds blocks after the last (each exactly BLKSIZE bytes) and returns the number of the
@@ -95,6 +97,8 @@ private:
         emu::dasd::DatasetInfo info; // where the F1 is, its extents
     };
 
+    static bool fixed(const Open& open);              // RECFM F or FB: every block BLKSIZE long
+    static std::string format_text(const Open& open); // "RECFM FB, BLKSIZE 3520"
     Mounted& volume_of(int drive);
     emu::dasd::DasdDate today() const;
     emu::dasd::Volume& dated(Mounted& mounted);

@@ -530,3 +530,70 @@ TEST_F(LibraryTest, AnItemGoesToTapeAndComesBack_RS7) {
 
 } // namespace
 } // namespace anim
+
+namespace anim {
+namespace {
+
+// Issue 16's first defect: a library or index block shorter than its BLKSIZE (a damaged or
+// foreign pack) was indexed past its end by the read-modify-write of an item (a segfault in
+// `lib load`) and by the listings. Now the block's length is checked against the DSCB when it
+// is read: a clear error naming the dataset, the block and both lengths, and nothing written.
+class ShortBlockTest : public LibraryTest {
+protected:
+    // Rewrites record `record` of the dataset's first track with only its first `bytes`.
+    void shorten(const std::string& dsname, std::uint8_t record, std::size_t bytes) {
+        lib.close();
+        unmount_pack();
+        {
+            dev::CkdImage image = dev::CkdImage::open(pack);
+            emu::dasd::Cchhr first{};
+            {
+                emu::dasd::ImageVolumeStore store(image);
+                emu::dasd::Volume volume(store);
+                const auto info = volume.find(dsname);
+                const emu::dasd::Extent e = info->extents.at(0);
+                first = emu::dasd::Cchhr{.cylinder = e.begin_cylinder, .head = e.begin_head};
+            }
+            dev::CkdTrack track = image.read_track(first.cylinder, first.head);
+            for (dev::CkdRecord& r : track.records) {
+                if (r.count.record == record) {
+                    r.data.resize(bytes);
+                    r.count.data_length = static_cast<std::uint16_t>(bytes);
+                }
+            }
+            image.write_track(track);
+            image.sync();
+        }
+        t.machine->disk(0).mount(dev::CkdImage::open(pack));
+    }
+    std::string pack_bytes() { return read_host_file(pack); }
+};
+
+TEST_F(ShortBlockTest, AShortLibraryBlockRefusesTheStoreNamingItAndWritesNothing) {
+    lib.store(StoreRequest{.index = IndexId::upic, .name = "TITLE"}, pattern(1'000, 3));
+    shorten("ANIM.UPIC.LIB", 1, 640); // block 0 of ANIM.UPIC.LIB: 640 bytes of its 3520
+    const std::string before = pack_bytes();
+    lib.open();
+    // The next item goes after TITLE, into block 0: its read-modify-write reads the short block.
+    expect_error(
+        [&] { lib.store(StoreRequest{.index = IndexId::upic, .name = "END"}, pattern(400, 4)); },
+        "dataset ANIM.UPIC.LIB: block 0 has 640 bytes; its DSCB says RECFM F, BLKSIZE "
+        "3520");
+    lib.close();
+    EXPECT_EQ(pack_bytes(), before);
+}
+
+TEST_F(ShortBlockTest, AShortIndexBlockRefusesTheListingNamingIt) {
+    lib.store(StoreRequest{.index = IndexId::upic, .name = "TITLE"}, pattern(1'000, 3));
+    shorten("ANIM.UPIC.INDEX", 1, 320); // ten of the block's 110 rows
+    const std::string before = pack_bytes();
+    // Opening the libraries reads the index's first block (its control row) into core.
+    expect_error([&] { lib.open(); },
+                 "dataset ANIM.UPIC.INDEX: block 0 (RECFM FB, BLKSIZE 3520): 2314 at 130, "
+                 "cylinder 1 head 0: reading records into core: device 130: CE DE, channel IL, "
+                 "residual 3200");
+    EXPECT_EQ(pack_bytes(), before);
+}
+
+} // namespace
+} // namespace anim

@@ -99,6 +99,39 @@ TEST_F(DatasetServicesTest, ABlockPastTheEndIsAnErrorNamingIt) {
     }
 }
 
+TEST_F(DatasetServicesTest, AShortBlockOfAFixedBlockDatasetIsRefusedNamingItsLengths) {
+    // RECFM FB, BLKSIZE 3520, and its second block only 800 bytes long (a truncated block, or
+    // a damaged or foreign pack): the block's length comes from the pack, so it is checked
+    // against the DSCB before anyone indexes into it.
+    std::vector<emu::dasd::Bytes> blocks = blocks_of(3, 3'520);
+    blocks[1].resize(800);
+    services.put(0, "ANIM.UPIC.LIB", emu::dasd::DatasetAttributes{}, {}, blocks);
+    const DatasetHandle h = services.open("ANIM.UPIC.LIB");
+    EXPECT_EQ(services.read_block(h, 0), emu::dasd::Bytes(3'520, 0x40));
+    try {
+        services.read_block(h, 1);
+        FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), "dataset ANIM.UPIC.LIB: block 1 has 800 bytes; its DSCB "
+                                         "says RECFM FB, BLKSIZE 3520");
+    }
+    // Read into core: the short record ends the chain with incorrect length (no SLI on a
+    // whole block; the first track's program reads blocks 0 and 1, two to a 2314 track), so
+    // core is never left half read without a word.
+    const std::uint32_t buffer = t.machine->supervisor().allocate_resident("TEST BUF", 3 * 3'520);
+    try {
+        services.read_into(h, 0, 3 * 3'520, buffer);
+        FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+        const std::string text = e.what();
+        EXPECT_EQ(text.rfind("dataset ANIM.UPIC.LIB: blocks 0-1 (RECFM FB, BLKSIZE 3520): ", 0), 0U)
+            << text;
+        EXPECT_NE(text.find("channel IL, residual 2720"), std::string::npos) << text; // 3520 - 800
+    }
+    // A block read in part still takes a record longer than the bytes asked (SLI).
+    EXPECT_TRUE(services.read_into(h, 2, 80, buffer).ok());
+}
+
 TEST_F(DatasetServicesTest, AnOpenDatasetCannotBeDeleted) {
     services.put(0, "ANIM.SCN.LIB", emu::dasd::DatasetAttributes{}, {}, blocks_of(1, 3'520));
     const DatasetHandle h = services.open("ANIM.SCN.LIB");
