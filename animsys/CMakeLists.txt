@@ -1,7 +1,7 @@
 # The animation system (the thesis's chapters 3 and 4): its data layer first, arrays in the
 # array area of emulated core (docs/layouts.md sections 2-10 and 13), its libraries and indexes on
 # the 2314 packs through the dataset services (sections 11 and 12), and the batch input of
-# R-I6 (docs/batch-input.md).
+# R-I6 (docs/batch-input.md); the activity interpreter of the scenes (docs/scenes.md).
 m44_library(m44_animsys SOURCES
   core/routines.cpp
   core/core_charges.cpp
@@ -37,6 +37,11 @@ m44_library(m44_animsys SOURCES
   sequence/sequence_kinds_structural.cpp
   sequence/measure.cpp
   sequence/convert.cpp
+  scene/scene_cost.cpp
+  scene/control_paths.cpp
+  scene/envelope.cpp
+  scene/placement.cpp
+  scene/scene_frames.cpp
   batch/deck.cpp
   batch/deck_cards.cpp
   batch/deck_items.cpp

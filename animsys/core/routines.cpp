@@ -14,20 +14,20 @@ namespace anim {
 namespace {
 
 constexpr std::array<std::string_view, group_count> group_names{
-    "CONTROL", "ARRAYS",  "ARRAYIO",  "LIBRARY", "LISTING", "DECK",
-    "LOADER",  "MAPPING", "SEQUENCE", "POSE",    "INBETWN", "UPICOPS",
-    "SPICOPS", "TRACE",   "DISPLAY",  "FILM",    "MEASURE", "REPORT"};
+    "CONTROL", "ARRAYS",   "ARRAYIO", "LIBRARY", "LISTING", "DECK",    "LOADER",
+    "MAPPING", "SEQUENCE", "POSE",    "INBETWN", "UPICOPS", "SPICOPS", "TRACE",
+    "DISPLAY", "FILM",     "MEASURE", "REPORT",  "SCENE"};
 
 // Which segment each group lives in, in Group order.
 constexpr std::array<std::string_view, group_count> group_segments{
-    "ANIMROOT", "ANIMROOT", "ANIMROOT", "ANIMROOT", "ANIMROOT", "LOAD",
-    "LOAD",     "MAP",      "SEQ",      "SEQ",      "SEQ",      "SEQ",
-    "SEQ",      "SEQ",      "PLAY",     "FILM",     "MEASURE",  "REPORT"};
+    "ANIMROOT", "ANIMROOT", "ANIMROOT", "ANIMROOT", "ANIMROOT", "LOAD", "LOAD",
+    "MAP",      "SEQ",      "SEQ",      "SEQ",      "SEQ",      "SEQ",  "SEQ",
+    "PLAY",     "FILM",     "MEASURE",  "REPORT",   "SCENE"};
 
 // The lines and routines of each part (docs/overlays.md, "The estimates"). The data areas are
 // the segments' own buffers: LOAD's card image (80), listing line (136) and two CCWs (16);
 // REPORT's listing line (136) and CCWs (24).
-constexpr std::array<SegmentEstimate, 8> estimates{{
+constexpr std::array<SegmentEstimate, 9> estimates{{
     {"ANIMROOT", "", 1'320, 36, 0,
      "the control program; the array area; arrays in and out of library form; the "
      "libraries; the 1403 listing"},
@@ -39,6 +39,9 @@ constexpr std::array<SegmentEstimate, 8> estimates{{
     {"FILM", "SEQ", 300, 9, 0, "the CalComp package, frames filmed on the 835"},
     {"MEASURE", "SEQ", 280, 7, 0, "measured angle tables, conversion to primary sequences"},
     {"REPORT", "", 150, 4, 160, "the job's report"},
+    // Last, so that the segments before it are placed as they were (docs/overlays.md).
+    {"SCENE", "SEQ", 398, 12, 0,
+     "the activity interpreter: activities, envelopes, control curves, tie-down points"},
 }};
 
 } // namespace

@@ -44,9 +44,10 @@ enum class Group : std::uint16_t {
     film,      // FILM: the CalComp package, frames filmed
     measure,   // MEASURE: measured angle tables, conversion to primary sequences
     report,    // REPORT: the job's report
+    scene,     // SCENE: the activity interpreter (activities, envelopes, control curves)
 };
 
-inline constexpr std::size_t group_count = static_cast<std::size_t>(Group::report) + 1;
+inline constexpr std::size_t group_count = static_cast<std::size_t>(Group::scene) + 1;
 
 std::string_view group_name(Group group);
 

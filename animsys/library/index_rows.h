@@ -62,6 +62,11 @@ inline constexpr std::uint32_t seq_max_rows = 3;         // a primary row and tw
 inline constexpr std::uint8_t row_free = 0x80;
 inline constexpr std::uint8_t row_on_tape = 0x40;
 
+// SEQ.INDEX, byte 26 (the third of the index-specific bytes): X'01' the user declared the
+// sequence cyclic (R-Q1, R-T1; docs/layouts.md section 11).
+inline constexpr std::size_t seq_motion_byte = 2;
+inline constexpr std::uint8_t seq_cyclic = 0x01;
+
 const char* index_dsname(IndexId index);     // ANIM.UPIC.INDEX ... ANIM.SEQFS.INDX
 const char* index_short_name(IndexId index); // UPIC, SPIC, SEQ, ANGT, SCN, CC, FLM, SEQFS
 // The word refusals use: UPIC, SPIC, SEQUENCE, ANGLE TABLE, SCENE, CONTROL CURVE, FILM,
@@ -85,6 +90,11 @@ struct IndexRow {
     bool free() const { return (flags & row_free) != 0; }
     bool on_tape() const { return (flags & row_on_tape) != 0; }
 };
+
+// A SEQ.INDEX row's declaration (seq_cyclic).
+inline bool sequence_cyclic(const IndexRow& row) {
+    return (row.specific[seq_motion_byte] & seq_cyclic) != 0;
+}
 
 // The control row, row 0 of every index (and of ANIM.XREF).
 struct ControlRow {

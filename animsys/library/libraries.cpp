@@ -715,6 +715,24 @@ Bytes Libraries::fetch_part(IndexId index, const std::string& name, std::uint32_
 
 // --- sequences (section 5; R-Q2) -------------------------------------------------------------
 
+IndexRow Libraries::declare_cyclic(const std::string& name, bool cyclic) {
+    const Entry called(m_installation.supervisor(), Group::library);
+    Search s = search(IndexId::seq, name, {});
+    if (!s.found) {
+        throw emu::InputError(std::string(index_dsname(IndexId::seq)) + ": SEQUENCE " + name +
+                              " IS NOT IN THE LIBRARY");
+    }
+    IndexRow row = *s.found;
+    // The byte's bit set or cleared (IC, OR or NR, STC) before the row is written back.
+    m_installation.supervisor().charge(
+        std::vector<emu::OpCount>{{emu::Op::IC, 1}, {emu::Op::OR, 1}, {emu::Op::STC, 1}});
+    row.specific[seq_motion_byte] =
+        static_cast<std::uint8_t>(cyclic ? row.specific[seq_motion_byte] | seq_cyclic
+                                         : row.specific[seq_motion_byte] & ~seq_cyclic);
+    write_row(IndexId::seq, row);
+    return row;
+}
+
 IndexRow Libraries::store_sequence(const std::string& name, std::uint8_t code,
                                    const std::vector<Bytes>& rows, std::uint16_t frames,
                                    Replace replace) {
@@ -769,6 +787,8 @@ IndexRow Libraries::store_sequence(const std::string& name, std::uint8_t code,
         check_replace(ItemRef{IndexId::seq, old.name, old.name2}, old, replace);
         row.row = old.row;
         row.refs = old.refs;
+        // The user's declaration outlives a new entry of the same name (CONVERT's rewrite).
+        row.specific[seq_motion_byte] = old.specific[seq_motion_byte];
         if (k <= old.len) {
             fetch_sequence(name); // checks the old entry's place
             row.addr = old.addr;

@@ -130,6 +130,10 @@ public:
                             Replace replace = Replace::no);
     // One index search and one SEQ.LIB block read (R-Q2).
     std::vector<Bytes> fetch_sequence(const std::string& name);
+    // R-Q1, R-T1: "some sequences are cyclic (the user's responsibility)": the user's
+    // declaration, kept in the SEQ.INDEX row (byte 26, seq_cyclic) and kept when the entry is
+    // replaced. One index search and the row rewritten. A sequence not in the index is refused.
+    IndexRow declare_cyclic(const std::string& name, bool cyclic);
 
     // Scenes (section 10): one SCN.INDEX row; ADDR the activity table in ACT.LIB, the LEN field
     // the camera table in CIT.LIB; bytes 24-27 the two NUs, 28-31 the codes.

@@ -71,4 +71,9 @@ Real4 ShortMath::length(Real4 dx, Real4 dy) {
     return library_call([&] { return m_library.sqrt(sum); });
 }
 
+Real4 ShortMath::sqrt(Real4 a) {
+    // CALL SQRT (the argument is in storage already)
+    return library_call([&] { return m_library.sqrt(a); });
+}
+
 } // namespace anim::geometry

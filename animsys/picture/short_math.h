@@ -58,6 +58,8 @@ public:
     Real4 difference(Real4 a, Real4 b);
     // SQRT(DX*DX + DY*DY): LE, MER, LE, MER, AER, STE, the SQRT call.
     Real4 length(Real4 dx, Real4 dy);
+    // SQRT(A) of a value the caller has stored: the library call alone.
+    Real4 sqrt(Real4 a);
 
     // Exponent overflows since construction: a result beyond short floating point.
     std::uint64_t overflows() const { return m_fpu.count(emu::HfpCondition::exponent_overflow); }

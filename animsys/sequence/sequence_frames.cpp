@@ -277,6 +277,7 @@ std::size_t State::read_node(const std::string& name, const std::string& by,
     auto made = std::make_unique<Node>();
     made->name = name;
     made->row = row->addr;
+    made->cyclic = sequence_cyclic(*row);
     nodes.push_back(std::move(made));
     return nodes.size() - 1;
 }
@@ -683,11 +684,15 @@ SequenceCode SequenceFrames::code() const {
 int SequenceFrames::frame_count() const {
     return m_state->nodes[0]->count;
 }
+bool SequenceFrames::cyclic() const {
+    return m_state->nodes[0]->cyclic;
+}
 bool SequenceFrames::structured() const {
     return m_state->nodes[0]->structured_roots && !m_state->nodes[0]->unstructured_roots;
 }
 
-SequenceFrame SequenceFrames::frame(int k, std::string_view picture_name) {
+SequenceFrame SequenceFrames::frame(int k, std::string_view picture_name,
+                                    std::uint16_t array_frame) {
     const Entry called(m_state->area, Group::sequence);
     State& s = *m_state;
     const seq::Node& top = *s.nodes[0];
@@ -704,7 +709,7 @@ SequenceFrame SequenceFrames::frame(int k, std::string_view picture_name) {
     const emu::Ticks before = s.area.supervisor().cpu().total_ns();
     seq::Built b;
     try {
-        b = s.build(0, k, name, static_cast<std::uint16_t>(k));
+        b = s.build(0, k, name, array_frame != 0 ? array_frame : static_cast<std::uint16_t>(k));
     } catch (const CoreFullError& e) {
         throw emu::InputError(at + ": CORE FULL (" + e.what() + ")");
     } catch (const ArrayError& e) {

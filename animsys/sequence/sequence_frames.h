@@ -57,8 +57,14 @@ public:
     const std::string& name() const;
     SequenceCode code() const;
     int frame_count() const;
-    // Frame k, 1..frame_count(), computed now (R-Q1).
-    SequenceFrame frame(int k, std::string_view picture_name);
+    // R-Q1: the user declared the sequence cyclic (its SEQ.INDEX row, docs/layouts.md section
+    // 11), so that an activity runs it round and round (R-T1); read with the entry, not
+    // measured (cyclic_check measures).
+    bool cyclic() const;
+    // Frame k, 1..frame_count(), computed now (R-Q1). Its arrays carry FRAME = k, or
+    // `array_frame` when that is given (a scene frame's number, so that two scene frames showing
+    // the same k of one activity do not share a name).
+    SequenceFrame frame(int k, std::string_view picture_name, std::uint16_t array_frame = 0);
 
     // Every root primary of the chain is structured (SPSS, SPST, SPSB, SM of a SPIC).
     bool structured() const;

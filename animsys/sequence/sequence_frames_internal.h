@@ -44,6 +44,7 @@ struct FrameSetInfo {
 struct Node {
     std::string name;
     std::uint32_t row = 0; // its first row in SEQ.LIB; its rows are in State::table, in core
+    bool cyclic = false;   // declared cyclic in its SEQ.INDEX row (R-Q1)
     std::vector<std::size_t> subs; // the sequences it names (State::nodes)
     int count = 0;                 // frames
     int sources = 0;               // frames before the interpolation factor (SA ... SSS)

@@ -35,6 +35,9 @@ TEST(Routines, RM1TheEstimatesGiveARootOf20To30KAndAProgramUnder100K) {
     EXPECT_EQ(bytes_of(s, "LOAD"), 13'912U);
     EXPECT_EQ(bytes_of(s, "SEQ"), 16'080U); // 980 lines, 27 routines
     EXPECT_EQ(bytes_of(s, "PLAY"), 6'960U); // 420 lines, 12 routines
+    // SCENE: 398 lines, 12 routines (4,776 + 1,920), below PLAY, so that SEQ > PLAY stays the
+    // longest path and the link-edited overlay area is unchanged (docs/overlays.md).
+    EXPECT_EQ(bytes_of(s, "SCENE"), 6'696U);
     std::uint32_t total = s.root.bytes();
     int routines = 0;
     for (const SegmentEstimate& e : segment_estimates()) {
@@ -43,8 +46,8 @@ TEST(Routines, RM1TheEstimatesGiveARootOf20To30KAndAProgramUnder100K) {
     for (const emu::OverlaySegmentSpec& seg : s.segments) {
         total += seg.bytes();
     }
-    EXPECT_EQ(total, 74'912U);
-    EXPECT_EQ(routines, 126);
+    EXPECT_EQ(total, 81'608U);
+    EXPECT_EQ(routines, 138);
     EXPECT_EQ(s.longest_path(), "SEQ > PLAY");
     EXPECT_EQ(s.longest_path_bytes(), 23'040U);
     EXPECT_LE(s.longest_path_bytes(), overlay_area_bytes);

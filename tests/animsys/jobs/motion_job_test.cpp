@@ -120,7 +120,7 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
     EXPECT_EQ(r.film.size(), 6U);
     EXPECT_EQ(job.t.machine->plotter().take_frames().size(), 6U);
     // The segments came from the system pack, each loaded once (R-O3).
-    ASSERT_EQ(r.segments.size(), 8U);
+    ASSERT_EQ(r.segments.size(), 9U);
     // Each segment once: the job's phases run in order (LOAD, MAP, then SEQ with PLAY, then
     // FILM over PLAY, then REPORT over LOAD and SEQ) and none comes back to a segment it left.
     // (FILM's and REPORT's times moved when the deck scan and the decodes were charged, FILM's
@@ -128,7 +128,8 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
     // the open): their reads begin at other angles of the pack.)
     // The root was read from the 2540's binary deck (270 cards, a card cycle each) when the
     // libraries were formatted, before the system pack held it; the others from the pack.
-    // MEASURE is not called by this job.
+    // MEASURE and SCENE are not called by this job (SCENE, the last segment of the structure,
+    // is placed after the others at SEQ's end, over its brothers, and moves none of them).
     const std::vector<std::string> segments{
         "ANIMROOT (ROOT)   X'00A50'  21600 BYTES    3818 ENTRIES   1 LOADS  16200.637 MS",
         "LOAD     -        X'0A000'  13912 BYTES       3 ENTRIES   1 LOADS     61.969 MS",
@@ -137,7 +138,8 @@ TEST(MotionJob, RQ6RunMappedShownFilmedAndReported) {
         "PLAY     SEQ      X'0DED0'   6960 BYTES      20 ENTRIES   1 LOADS     25.000 MS",
         "FILM     SEQ      X'0DED0'   5040 BYTES       8 ENTRIES   1 LOADS     90.546 MS",
         "MEASURE  SEQ      X'0DED0'   4480 BYTES       0 ENTRIES   0 LOADS      0.000 MS",
-        "REPORT   -        X'0A000'   2600 BYTES       1 ENTRIES   1 LOADS     47.924 MS"};
+        "REPORT   -        X'0A000'   2600 BYTES       1 ENTRIES   1 LOADS     47.924 MS",
+        "SCENE    SEQ      X'0DED0'   6696 BYTES       0 ENTRIES   0 LOADS      0.000 MS"};
     EXPECT_EQ(r.segments, segments);
     // The report on the 1403: the frame table and the core map.
     const std::string paper = job.t.paper.str();
