@@ -64,30 +64,29 @@ Real4 dot(emu::Fpu& fpu, Vector u, Vector v) {
 }
 
 // R-C3 on the TCC itself (fig 3.20 (a)): the first point ahead of Q on the curve at distance R
-// from Q, R^2 = R2. The intervals are walked from the frame's own, A its first point (Q in the
-// frame's interval), B = A + DP, until |B - Q| reaches R; on that interval the far root of
-// |A + s (B - A) - Q|^2 = R^2 is taken, s = (SQRT(b*b - a*c) - b) / a with a = D.D, b = W.D,
-// c = W.W - R2 (D = B - A, W = A - Q; c < 0, so the root exists). Past the curve's last point
-// the last interval is extended (s > 1): the road goes on as it ended. An interval of no length
-// is passed over. Returns false when the curve from Q on has no length at all.
+// from Q, R^2 = R2. The intervals are walked from the frame's own, S the interval's first point
+// and B = S + DP its last, until |B - Q| reaches R; on that interval's line the far root of
+// |S + s DP - Q|^2 = R^2 is taken, s = (SQRT(b*b - a*c) - b) / a with a = DP.DP, b = W.DP,
+// c = W.W - R2, W = S - Q. The root exists: Q lies on the first interval's line, and every
+// later interval starts inside the circle. Past the curve's last point the last interval is
+// extended (s > 1): the road goes on as it ended. An interval of no length is passed over.
+// Returns false when the curve from Q on has no length at all.
 bool point_ahead(ArrayArea& area, geometry::ShortMath& math, const ControlPathCurve& curve,
                  const PathPoint& q, Real4 r2, Vector& out) {
     emu::Supervisor& supervisor = area.supervisor();
     emu::Fpu& fpu = math.fpu();
     const UpicArray& u = curve.upic();
     const int intervals = curve.point_count() - 1;
-    Real4 ax = q.x;
-    Real4 ay = q.y;
-    Real4 sx = q.start_x; // the interval's first point, from which B = S + DP
+    Real4 sx = q.start_x;
     Real4 sy = q.start_y;
     for (int j = q.place.k + 1; j <= intervals; ++j) {
         supervisor.charge(search_step_profile());
         const int row = u.first_flesh_row() + j - 1;
         supervisor.charge(misaligned_profile(row % 2 == 0 ? 1 : 0));
         const UpicArray::PointE dp = u.point_e(row);
+        const Vector d{dp.x, dp.y};
         const Real4 bx = fpu.store(fpu.add(fpu.load(sx), dp.x, Operand::storage));
         const Real4 by = fpu.store(fpu.add(fpu.load(sy), dp.y, Operand::storage));
-        const Vector d = minus(fpu, bx, by, ax, ay);
         const Real4 a = dot(fpu, d, d);
         if (fpu.compare(fpu.load(a), geometry::short_zero, Operand::storage) ==
             emu::HfpCompare::equal) {
@@ -102,13 +101,11 @@ bool point_ahead(ArrayArea& area, geometry::ShortMath& math, const ControlPathCu
             fpu.compare(fpu.load(dot(fpu, qb, qb)), r2, Operand::storage) != emu::HfpCompare::low;
         supervisor.charge(reached ? emu::Op::BC_taken : emu::Op::BC_not_taken);
         if (!reached && j < intervals) {
-            ax = bx;
-            ay = by;
             sx = bx;
             sy = by;
             continue;
         }
-        const Vector w = minus(fpu, ax, ay, q.x, q.y);
+        const Vector w = minus(fpu, sx, sy, q.x, q.y);
         const Real4 b = dot(fpu, w, d);
         const Real4 c = fpu.store(fpu.subtract(fpu.load(dot(fpu, w, w)), r2, Operand::storage));
         // DISC = B*B - A*C: LE, MER, LE, ME, SER, STE; then SQRT, SE B, DE A, STE.
@@ -118,11 +115,11 @@ bool point_ahead(ArrayArea& area, geometry::ShortMath& math, const ControlPathCu
         const Real4 root = math.sqrt(disc);
         const Real4 s =
             fpu.store(fpu.divide(fpu.subtract(root, b, Operand::storage), a, Operand::storage));
-        // X = A + S*D: LE, ME, AE, STE twice.
+        // X = S + s*DP: LE, ME, AE, STE twice.
         out.x = fpu.store(
-            fpu.add(fpu.multiply(fpu.load(d.x), s, Operand::storage), ax, Operand::storage));
+            fpu.add(fpu.multiply(fpu.load(d.x), s, Operand::storage), sx, Operand::storage));
         out.y = fpu.store(
-            fpu.add(fpu.multiply(fpu.load(d.y), s, Operand::storage), ay, Operand::storage));
+            fpu.add(fpu.multiply(fpu.load(d.y), s, Operand::storage), sy, Operand::storage));
         return true;
     }
     return false;

@@ -169,9 +169,11 @@ ArrayHandle SceneFrames::State::curve(const Act& a, const std::string& name, Arr
         throw emu::InputError(where + "CONTROL CURVE " + name + " IS NOT IN THE LIBRARY");
     }
     if (row->kind != cc_kind(kind)) {
-        throw emu::InputError(where + "CONTROL CURVE " + name + " IS A" +
-                              (row->kind == 0x02 ? "N " : " ") + cc_word(row->kind) + ", NOT A" +
-                              (kind == ArrayKind::acc ? "N " : " ") + cc_word(cc_kind(kind)));
+        // "A TCC", "AN ACC", "AN RCC", "AN SCC", as the letters are said.
+        auto article = [](std::uint8_t k) { return k == 0x01 ? " A " : " AN "; };
+        throw emu::InputError(where + "CONTROL CURVE " + name + " IS" + article(row->kind) +
+                              cc_word(row->kind) + ", NOT" + article(cc_kind(kind)) +
+                              cc_word(cc_kind(kind)));
     }
     try {
         const Bytes bytes = libraries.fetch(IndexId::cc, name);
