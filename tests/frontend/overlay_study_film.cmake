@@ -1,5 +1,5 @@
 # The core-budget study with the FILM pass, in 8192-byte steps: the main job runs at every area
-# from 23040 to 64000 bytes with the same six loads (FILM's over PLAY added to the five of the
+# from 23040 to 72192 bytes with the same six loads (FILM's over PLAY added to the five of the
 # job without film) and the same times; only the core left for arrays falls, by 8192 a row.
 # (The binary-deck loader's CCWs are sized by the largest segment, the root, not by the area, so
 # a larger area takes nothing from the resident region.) The job's 211239.927 ms: the LOAD job's
@@ -9,6 +9,11 @@
 # line on the 1403 and takes 57.285 ms longer; the PLAY pass's extra CPU (its chain walks step
 # over *BLDIR) is absorbed by its waits for the 24-a-second clock, but FILM's segment read
 # starts elsewhere in the pack's turn: 4.995 ms sooner (389.866 to 384.871 ms of loads).
+# Then 214490.920 ms: the SCENE segment (which the job never enters) makes ANIM.OVERLAYS one
+# track longer (28 blocks, 14 tracks), so ANIM.BUFLOADS, allocated after it by the PLAY pass,
+# starts a track further on, and the playback's reads of WOMRUN frames 11-14 meet the pack at
+# other points of its turn: the PLAY pass is 100.000 ms shorter. Every segment's place, entries,
+# loads and load times are as they were.
 # -DM44=path of m44, -DWORK=a scratch directory.
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
@@ -26,16 +31,16 @@ foreach(line IN LISTS lines)
   endif()
 endforeach()
 list(LENGTH rows n)
-if(NOT n EQUAL 7)
-  message(FATAL_ERROR "${n} rows, not 7:\n${out}")
+if(NOT n EQUAL 8)
+  message(FATAL_ERROR "${n} rows, not 8:\n${out}")
 endif()
 set(area 23040)
 set(arrays 198144)
-foreach(i RANGE 1 6)
+foreach(i RANGE 1 7)
   list(GET rows ${i} row)
   string(REGEX MATCHALL "[^ ]+" fields "${row}")
   string(JOIN " " got ${fields})
-  if(NOT got STREQUAL "${area} 0 1 1 1 1 1 0 1 6 384.871 214590.920 ${arrays} 44664")
+  if(NOT got STREQUAL "${area} 0 1 1 1 1 1 0 1 0 6 384.871 214490.920 ${arrays} 44664")
     message(FATAL_ERROR "the row at ${area}: '${row}'")
   endif()
   math(EXPR area "${area} + 8192")

@@ -196,5 +196,31 @@ TEST_F(SceneTest, RT2EnvelopeOfRunHoldsEveryFleshPointOfItsFrames) {
     EXPECT_NEAR(r.ymin.to_double(), -3.0, 0.06);
 }
 
+// R-O3: the interpreter's routines run in the SCENE segment, a son of SEQ (read into the overlay
+// area over PLAY's place), and every one charges more than its linkage.
+TEST_F(SceneTest, RO3SceneRoutinesRunInTheSceneSegmentAndCharge) {
+    store_box();
+    ActivityTable tab = table({activity("A1", "BOX", 1, 2, {2, 1, 0, 1}, {2, 1, 0, 1})});
+    emu::OverlaySupervisor& o = t.machine->overlays();
+    o.set_charge_check(true);
+    {
+        SceneFrames scene(area, lib, tab);
+        std::vector<PlacedPicture> p = scene.frame(2);
+        free_placed(area, p);
+    }
+    std::string uncharged;
+    for (const emu::UnchargedReturn& u : o.uncharged_returns()) {
+        uncharged += u.function + " (" + std::to_string(u.count) + " times)\n";
+    }
+    EXPECT_EQ(uncharged, "");
+    const emu::SegmentId segment = o.group_segment(static_cast<emu::GroupId>(Group::scene));
+    EXPECT_EQ(o.place(segment).name, "SCENE");
+    EXPECT_EQ(o.place(*o.place(segment).father).name, "SEQ");
+    EXPECT_EQ(o.stats(segment).loads, 1U);
+    // The calls into the group: the constructor, sequence_envelope (once, for BOX), frame()
+    // and place() for its one activity.
+    EXPECT_EQ(o.group_stats(static_cast<emu::GroupId>(Group::scene)).calls, 4U);
+}
+
 } // namespace
 } // namespace anim
