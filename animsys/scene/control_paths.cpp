@@ -1,4 +1,5 @@
-// Control curves resampled to an activity's frames (R-C1, R-C2); see control_paths.h. Each
+// Control curves resampled to an activity's frames: thesis chapter 3 section D, l. 3595-3672 and
+// fig 3.21 (R-C1, R-C2); see control_paths.h. Each
 // statement is the REAL*4 FORTRAN it stands for, executed on the emulated unit; the loops'
 // other instructions are scene_cost.h's profiles.
 #include "animsys/scene/control_paths.h"

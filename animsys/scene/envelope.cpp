@@ -1,4 +1,5 @@
-// R-T1 (the frame shown) and R-T2 (the envelope E); see envelope.h. The rectangle's loop is
+// R-T1 (the frame shown) and R-T2 (the envelope E): thesis chapter 3 section D, l. 3420-3452,
+// and chapter 2, l. 1591-1606; see envelope.h. The rectangle's loop is
 // scene_cost.cpp's; its CE and their branches are executed and charged here as they go.
 #include "animsys/scene/envelope.h"
 
@@ -37,22 +38,6 @@ void raise(emu::Supervisor& supervisor, emu::Fpu& fpu, Real4 v, Real4& bound) {
     }
 }
 
-} // namespace
-
-int sequence_frame(emu::Supervisor& supervisor, int i, int n, bool cyclic) {
-    supervisor.charge(frame_choice_profile(cyclic));
-    return cyclic ? i % n + 1 : std::min(i + 1, n);
-}
-
-Rectangle::Centre Rectangle::centre(geometry::ShortMath& math) const {
-    emu::Fpu& fpu = math.fpu();
-    const Real4 x = fpu.store(
-        fpu.multiply(fpu.add(fpu.load(xmin), xmax, Operand::storage), one_half, Operand::storage));
-    const Real4 y = fpu.store(
-        fpu.multiply(fpu.add(fpu.load(ymin), ymax, Operand::storage), one_half, Operand::storage));
-    return {x, y};
-}
-
 Rectangle empty_rectangle(geometry::ShortMath& math) {
     emu::Fpu& fpu = math.fpu();
     Rectangle r;
@@ -63,10 +48,7 @@ Rectangle empty_rectangle(geometry::ShortMath& math) {
     return r;
 }
 
-bool is_empty(const Rectangle& r) {
-    return r.xmin.to_bits() == largest.to_bits();
-}
-
+// The rectangle grown by the flesh points of every part of a picture in core.
 void enclose(ArrayArea& area, geometry::ShortMath& math, const CompletedPicture& picture,
              Rectangle& bounds) {
     emu::Supervisor& supervisor = area.supervisor();
@@ -87,6 +69,26 @@ void enclose(ArrayArea& area, geometry::ShortMath& math, const CompletedPicture&
         }
         supervisor.charge(rectangle_loop_profile(aligned, halfword));
     }
+}
+
+} // namespace
+
+int sequence_frame(emu::Supervisor& supervisor, int i, int n, bool cyclic) {
+    supervisor.charge(frame_choice_profile(cyclic));
+    return cyclic ? i % n + 1 : std::min(i + 1, n);
+}
+
+Rectangle::Centre Rectangle::centre(geometry::ShortMath& math) const {
+    emu::Fpu& fpu = math.fpu();
+    const Real4 x = fpu.store(
+        fpu.multiply(fpu.add(fpu.load(xmin), xmax, Operand::storage), one_half, Operand::storage));
+    const Real4 y = fpu.store(
+        fpu.multiply(fpu.add(fpu.load(ymin), ymax, Operand::storage), one_half, Operand::storage));
+    return {x, y};
+}
+
+bool is_empty(const Rectangle& r) {
+    return r.xmin.to_bits() == largest.to_bits();
 }
 
 Rectangle sequence_envelope(ArrayArea& area, SequenceFrames& frames,

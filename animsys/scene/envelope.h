@@ -17,7 +17,9 @@ namespace anim::scene {
 using emu::Real4;
 
 // R-T1: the sequence frame (1..n) shown at activity frame i (0 = the scene frame f0): cyclic,
-// MOD(i, n) + 1; otherwise MIN(i + 1, n), frozen on the last. Charged (scene_cost.h).
+// MOD(i, n) + 1; otherwise MIN(i + 1, n), frozen on the last. Charged (scene_cost.h). A few
+// statements of the caller's routine, not a routine of its own (no Entry), as are
+// Rectangle::centre and is_empty.
 int sequence_frame(emu::Supervisor& supervisor, int i, int n, bool cyclic);
 
 // R-T2: an axis-parallel rectangle on the table, in the sequence's own coordinates (its frames
@@ -33,18 +35,14 @@ struct Rectangle {
     Centre centre(geometry::ShortMath& math) const;
 };
 
-// The rectangle's bounds grown by the flesh points (rows HA+2..NU) of every part of a picture
-// in core, each X and Y compared with CE (the loop of scene_cost.h). The hinges are not drawn
-// at scene level (R-U3: invisible by default), so they do not count.
-void enclose(ArrayArea& area, geometry::ShortMath& math, const CompletedPicture& picture,
-             Rectangle& bounds);
-// The empty rectangle the loop starts from: XMIN = YMIN = the largest short number, XMAX = YMAX
-// its negative (LE, STE four times).
-Rectangle empty_rectangle(geometry::ShortMath& math);
+// The rectangle the loop starts from is XMIN = YMIN = the largest short number, XMAX = YMAX its
+// negative; still so after the loop when the frames had no flesh point.
 bool is_empty(const Rectangle& r);
 
-// R-T2: E of a sequence, every frame computed into core (named `picture_name`), its points read
-// from core, compared, and the frame freed. Routine of the SCENE segment.
+// R-T2: E of a sequence, every frame computed into core (named `picture_name`), its flesh points
+// (rows HA+2..NU of every part) read from core and compared with CE against the four bounds (the
+// loop of scene_cost.h), and the frame freed. The hinges are not drawn at scene level (R-U3:
+// invisible by default), so they do not count. Routine of the SCENE segment.
 Rectangle sequence_envelope(ArrayArea& area, SequenceFrames& frames, std::string_view picture_name);
 
 } // namespace anim::scene

@@ -1,6 +1,7 @@
-// The four operations of an activity's frame and its map (R-T2, R-T3, R-C1-R-C3); see
-// placement.h. Each statement is the REAL*4 FORTRAN it stands for, executed on the emulated
-// unit; branches and loop counters are charged as they go (scene_cost.h).
+// The four operations of an activity's frame and its map: thesis chapter 3 section D, l.
+// 3447-3714 (R-T2, R-T3, R-C1-R-C3); see placement.h. Each statement is the REAL*4 FORTRAN it
+// stands for, executed on the emulated unit; branches and loop counters are charged as they go
+// (scene_cost.h).
 #include "animsys/scene/placement.h"
 
 #include "animsys/core/routines.h"
@@ -129,6 +130,9 @@ bool point_ahead(ArrayArea& area, geometry::ShortMath& math, const ControlPathCu
 
 Placement place(ArrayArea& area, const ActivityPlan& plan, int i, int frames) {
     const Entry called(area, Group::scene);
+    if (plan.tied && plan.tcc == nullptr) {
+        throw ArrayError("a tie-down point keeps E on a TCC, and the plan has none");
+    }
     emu::Supervisor& supervisor = area.supervisor();
     geometry::ShortMath math(supervisor);
     emu::Fpu& fpu = math.fpu();

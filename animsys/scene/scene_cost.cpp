@@ -1,4 +1,5 @@
-// The activity interpreter's hand-charged instruction profiles (scene_cost.h). Reconstructed:
+// The activity interpreter's hand-charged instruction profiles (scene_cost.h), for thesis chapter
+// 3 section D's activities and control curves (l. 3375-3740). Reconstructed:
 // what the FORTRAN IV (G) compiler would have made of the obvious loops, general registers for
 // counts and addresses, F0-F6 for REAL*4 values (docs/cost-model.md, "Charged by hand").
 //

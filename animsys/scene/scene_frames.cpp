@@ -1,4 +1,5 @@
-// The activity interpreter (R-T1-R-T3, R-C1-R-C3); see scene_frames.h and docs/scenes.md. The
+// The activity interpreter: thesis chapter 3 section D, l. 3340-3714 (R-T1-R-T3, R-C1-R-C3);
+// see scene_frames.h and docs/scenes.md. The
 // activities are decoded from the table in core, every one checked, the envelopes computed;
 // only names, handles and row numbers are kept on the host: E, the pivots and the tie-down
 // points are in the work array *SCEN, E0 and Ef are read from the table's rows in core, the

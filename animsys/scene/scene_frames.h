@@ -67,7 +67,7 @@ public:
     // of every sequence used (R-T2, computed on the machine; one of no size refused). Each
     // refusal an emu::InputError naming the scene, the activity, the row and the column. What
     // was read into core is freed with this object, or at once when the constructor throws; the
-    // table is not changed.
+    // table is not changed. One interpreter at a time: its work array is *SCEN.
     SceneFrames(ArrayArea& area, Libraries& libraries, const ActivityTable& table);
     ~SceneFrames();
     SceneFrames(const SceneFrames&) = delete;
