@@ -143,15 +143,14 @@ TEST_F(SceneTest, RT2EnvelopeOfAKnownSequenceIsComputedExactly) {
     store_frames("KNOWN", {{{0, 1}, {1, 1}}, {{-0.5, 2}, {0.75, 2}}, {{0.25, 3}, {1.5, -0.25}}});
     SequenceFrames frames(area, lib, "KNOWN");
     const std::vector<std::string> before = live_blocks();
-    const emu::Ticks cpu0 = t.machine->supervisor().cpu().total_ns();
     const Rectangle r = scene::sequence_envelope(area, frames, "ZQENV");
     EXPECT_EQ(r.xmin.to_bits(), 0xC080'0000U); // -0.5
     EXPECT_EQ(r.xmax.to_bits(), 0x4118'0000U); // 1.5
     EXPECT_EQ(r.ymin.to_bits(), 0xC040'0000U); // -0.25
     EXPECT_EQ(r.ymax.to_bits(), 0x4130'0000U); // 3
-    // Every frame was computed into core and freed again; the work was charged.
+    // Every frame was computed into core and freed again (that the routine charges its work is
+    // SceneTest.RO3SceneRoutinesRunInTheSceneSegmentAndCharge's).
     EXPECT_EQ(live_blocks(), before);
-    EXPECT_GT(t.machine->supervisor().cpu().total_ns(), cpu0);
 }
 
 // R-T2 on the shipped RUN (21 frames of the 16-limb MAN): E is exactly the extremes of the
