@@ -2,7 +2,7 @@
 # control unit) and the 1052-7 console typewriter. They see the machine only through the
 # channel's Subchannel interface (emulator/channel/io_device.h).
 m44_library(m44_devices
-  SOURCES common/sense.cpp reader_2540/card_reader_2540.cpp printer_1403/printer_1403.cpp
+  SOURCES common/sense.cpp common/image_lock.cpp reader_2540/card_reader_2540.cpp printer_1403/printer_1403.cpp
           console_1052/console_1052.cpp
   DEPENDS m44_channel m44_text)
 

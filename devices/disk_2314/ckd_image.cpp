@@ -3,6 +3,7 @@
 // dasdinit 3.13 output (docs/disk-2314.md, "Pack image" and "What Hercules' tools check").
 #include "devices/disk_2314/ckd_image.h"
 
+#include "devices/common/image_lock.h"
 #include "emulator/core/error.h"
 #include "emulator/core/hex_text.h"
 
@@ -209,6 +210,7 @@ CkdImage CkdImage::create(const std::filesystem::path& path, std::uint16_t cylin
     if (fd < 0) {
         throw emu::ConfigError(what + ": cannot create " + partial.string() + ": " + errno_text());
     }
+    lock_image(fd, ImageLock::exclusive, what); // a new file: no one else can hold it yet
     auto fail = [&](const std::string& step) {
         const std::string reason = errno_text();
         ::close(fd);
@@ -260,6 +262,13 @@ CkdImage CkdImage::open(const std::filesystem::path& path, Access access) {
     const int fd = ::open(path.c_str(), flags);
     if (fd < 0) {
         throw emu::InputError(what + ": cannot open: " + errno_text());
+    }
+    try {
+        lock_image(fd, access == Access::read_only ? ImageLock::shared : ImageLock::exclusive,
+                   what);
+    } catch (...) {
+        ::close(fd);
+        throw;
     }
     auto fail = [&](const std::string& message) {
         ::close(fd);

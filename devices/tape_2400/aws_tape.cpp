@@ -2,6 +2,7 @@
 // docs/tape-2400.md, "AWS image"); see aws_tape.h for the format and the crash-safety contract.
 #include "devices/tape_2400/aws_tape.h"
 
+#include "devices/common/image_lock.h"
 #include "emulator/core/error.h"
 #include "emulator/core/hex_text.h"
 
@@ -167,6 +168,13 @@ AwsTape AwsTape::open(const std::filesystem::path& path, Access access) {
         throw emu::InputError("AWS tape image '" + path.string() +
                               "': cannot open it: " + std::generic_category().message(errno));
     }
+    try {
+        lock_image(fd, access == Access::read_write ? ImageLock::exclusive : ImageLock::shared,
+                   "AWS tape image '" + path.string() + "'");
+    } catch (...) {
+        ::close(fd);
+        throw;
+    }
     AwsTape tape(path, access, fd);
     tape.scan();
     return tape;
@@ -178,6 +186,7 @@ AwsTape AwsTape::create(const std::filesystem::path& path) {
         throw emu::ConfigError("AWS tape image '" + path.string() +
                                "': cannot create it: " + std::generic_category().message(errno));
     }
+    lock_image(fd, ImageLock::exclusive, "AWS tape image '" + path.string() + "'");
     return AwsTape(path, Access::read_write, fd);
 }
 

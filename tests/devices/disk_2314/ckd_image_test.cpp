@@ -5,9 +5,11 @@
 #include "emulator/core/error.h"
 #include "tests/devices/disk_2314/disk_test_support.h"
 
+#include <csignal>
 #include <fcntl.h>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace dev {
@@ -127,6 +129,7 @@ TEST(CkdImage, WriteTrackRoundTripsAndKeepsOtherSlots) {
     image.write_track(track_with(12, 5, {}));
     const auto tail = file_bytes(path, slot(12, 5) + 29, 7680 - 29);
     EXPECT_TRUE(std::all_of(tail.begin(), tail.end(), [](std::uint8_t b) { return b == 0; }));
+    { const CkdImage closed = std::move(image); } // the writer's lock goes with it
     CkdImage reopened = CkdImage::open(path, CkdImage::Access::read_only);
     EXPECT_EQ(reopened.read_track(12, 5), track_with(12, 5, {}));
     EXPECT_THROW(reopened.write_track(track), emu::ConfigError);
@@ -289,6 +292,71 @@ TEST(Capacity2314, FitsCountsTheLastRecordShort) {
     // One 240-byte block and an EOF: 101 + 250 + 0 (the capacity rule of docs/disk-2314.md).
     EXPECT_EQ(Capacity2314::bytes_used(std::vector<CkdCount>{r0, block(1, 240), block(2, 0)}),
               351U);
+}
+
+} // namespace
+} // namespace dev
+
+namespace dev {
+namespace {
+
+// Issue 16: two writers on one pack image lost about half of each other's items. A writer now
+// holds an exclusive lock for as long as the image is open, a reader a shared one.
+TEST(CkdImageLock, ASecondWriterOrAReaderDuringAWriteIsRefusedNamingThePack) {
+    const auto path = test::scratch_path("locked.2314");
+    std::filesystem::remove(path);
+    CkdImage writer = CkdImage::create(path);
+    const std::string name = "2314 pack '" + path.string() + "'";
+    try {
+        (void)CkdImage::open(path);
+        FAIL() << "a second writer was let in";
+    } catch (const emu::InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(name + ": in use: it is open elsewhere", 0), 0U)
+            << e.what();
+    }
+    try {
+        (void)CkdImage::open(path, CkdImage::Access::read_only);
+        FAIL() << "a reader was let in during a write";
+    } catch (const emu::InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(name + ": being written elsewhere", 0), 0U)
+            << e.what();
+    }
+    { const CkdImage closed = std::move(writer); }
+    // Readers share; a writer waits for them all.
+    CkdImage first = CkdImage::open(path, CkdImage::Access::read_only);
+    CkdImage second = CkdImage::open(path, CkdImage::Access::read_only);
+    EXPECT_EQ(first.read_track(0, 0), second.read_track(0, 0));
+    EXPECT_THROW((void)CkdImage::open(path), emu::InputError);
+}
+
+// The same across processes, and a killed writer leaves no lock behind.
+TEST(CkdImageLock, AnotherProcessHoldingThePackForWritingRefusesThisOne) {
+    const auto path = test::scratch_path("two_processes.2314");
+    std::filesystem::remove(path);
+    { const CkdImage made = CkdImage::create(path); }
+    int ready[2];
+    ASSERT_EQ(::pipe(ready), 0);
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        ::close(ready[0]);
+        CkdImage held = CkdImage::open(path);
+        const char byte = 'k';
+        (void)::write(ready[1], &byte, 1);
+        ::pause(); // holds the lock until killed
+        ::_exit(0);
+    }
+    ::close(ready[1]);
+    char byte = 0;
+    ASSERT_EQ(::read(ready[0], &byte, 1), 1);
+    ::close(ready[0]);
+    EXPECT_THROW((void)CkdImage::open(path), emu::InputError);
+    ::kill(child, SIGKILL);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    EXPECT_TRUE(WIFSIGNALED(status));
+    const CkdImage after = CkdImage::open(path); // the lock died with the writer
+    EXPECT_FALSE(after.read_only());
 }
 
 } // namespace

@@ -406,7 +406,10 @@ TEST_F(Disk2314Ccw, ControlUnitBusyForTheOtherDrive) {
     Facility2314 facility;
     emu::Channel second{2, emu::ChannelKind::high_speed_multiplexor, storage, loop};
     facility.attach(second, 0x30);
-    facility.drive(0).mount(CkdImage::open(pack_path, CkdImage::Access::read_only));
+    // A copy: the fixture's drive holds the pack itself for writing (and its lock).
+    const auto copy = test::scratch_path("busy_copy.2314");
+    std::filesystem::copy_file(pack_path, copy, std::filesystem::copy_options::overwrite_existing);
+    facility.drive(0).mount(CkdImage::open(copy, CkdImage::Access::read_only));
     facility.drive(1).mount(CkdImage::create(test::scratch_path("second.2314")));
     ccw(0x100, 0x1A, 0x1000, 0, 5); // Read HA: holds the control unit until the index point
     storage.store_u32(emu::caw_location, emu::Caw{.key = 0, .ccw_address = 0x100}.encode());

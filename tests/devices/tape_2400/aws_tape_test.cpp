@@ -257,3 +257,32 @@ TEST_F(BadImage, MissingAndDirectory) {
 
 } // namespace
 } // namespace dev
+
+namespace dev {
+namespace {
+
+// Issue 16: a tape image is locked as a pack is (devices/common/image_lock.h): one writer (a
+// reel with its ring in), or readers.
+TEST(AwsTapeLock, ASecondWriterOrAReaderDuringAWriteIsRefused) {
+    test::ScratchDir dir;
+    const auto path = dir / "locked.aws";
+    AwsTape writer = AwsTape::create(path);
+    writer.write_tape_mark();
+    EXPECT_THROW((void)AwsTape::open(path, AwsTape::Access::read_write), emu::InputError);
+    EXPECT_THROW((void)AwsTape::open(path, AwsTape::Access::read_only), emu::InputError);
+    { const AwsTape closed = std::move(writer); }
+    AwsTape first = AwsTape::open(path, AwsTape::Access::read_only);
+    AwsTape second = AwsTape::open(path, AwsTape::Access::read_only);
+    try {
+        (void)AwsTape::open(path, AwsTape::Access::read_write);
+        FAIL() << "a writer was let in among readers";
+    } catch (const emu::InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(
+                      "AWS tape image '" + path.string() + "': in use: it is open elsewhere", 0),
+                  0U)
+            << e.what();
+    }
+}
+
+} // namespace
+} // namespace dev

@@ -358,6 +358,10 @@ TEST_F(Tape2400Test, SnapshotKeepsPositionDensityAndSense) {
     auto saved = emu::StateArchive::for_save();
     m.drive.serialize(saved);
 
+    const auto thou = m.drive.position_thou();
+    const auto sense = m.drive.sense();
+    m.drive.unmount(); // the reel moves to the other drive: one writer at a time (its lock)
+
     TapeMachine other;
     other.drive.mount(image, true);
     auto load = emu::StateArchive::for_load(saved.bytes());
@@ -365,8 +369,8 @@ TEST_F(Tape2400Test, SnapshotKeepsPositionDensityAndSense) {
     EXPECT_TRUE(load.at_end());
     EXPECT_EQ(other.drive.position(), 1u);
     EXPECT_EQ(other.drive.density(), TapeDensity::nrzi_800);
-    EXPECT_EQ(other.drive.position_thou(), m.drive.position_thou());
-    EXPECT_EQ(other.drive.sense(), m.drive.sense());
+    EXPECT_EQ(other.drive.position_thou(), thou);
+    EXPECT_EQ(other.drive.sense(), sense);
     auto again = emu::StateArchive::for_save();
     other.drive.serialize(again);
     EXPECT_EQ(again.bytes(), saved.bytes());
