@@ -262,9 +262,12 @@ DatasetInfo Volume::require(std::string_view dsname) {
 }
 
 std::vector<bool> Volume::allocated_map(const std::vector<Slot>& vtoc) {
+    return allocated_map(vtoc, format4());
+}
+
+std::vector<bool> Volume::allocated_map(const std::vector<Slot>& vtoc, const Format4Dscb& f4) {
     std::vector<bool> map(volume_tracks, false);
     map[0] = true;
-    const Format4Dscb f4 = format4();
     mark(map, f4.vtoc_extent.first_track(), f4.vtoc_extent.tracks(), true);
     for (const Slot& slot : vtoc) {
         if (slot.dscb.format() == DscbFormat::f1) {
@@ -276,11 +279,58 @@ std::vector<bool> Volume::allocated_map(const std::vector<Slot>& vtoc) {
     return map;
 }
 
+namespace {
+
+std::string track_text(TrackNumber t) {
+    return "track " + std::to_string(t) + " (cylinder " + std::to_string(t / heads_2314) +
+           " head " + std::to_string(t % heads_2314) + ")";
+}
+
+} // namespace
+
+// Before any space is taken or given back: every track has at most one owner (track 0, the
+// VTOC, a dataset's extent), and the F5 calls none of them free. A volume that breaks either
+// rule is refused whole, so a write never lands on another dataset's tracks.
+void Volume::check_space(const std::vector<Slot>& vtoc, const Format4Dscb& f4,
+                         const std::vector<bool>& free) {
+    std::vector<std::string> owner(volume_tracks);
+    const auto own = [&](TrackNumber first, std::uint32_t count, const std::string& who) {
+        for (TrackNumber t = first; t < first + count && t < volume_tracks; ++t) {
+            if (!owner[t].empty()) {
+                throw emu::InputError("volume " + m_label.volser + ": " + track_text(t) +
+                                      " belongs to " + owner[t] + " and to " + who +
+                                      ": the VTOC is inconsistent and nothing is written (m44 "
+                                      "pack check lists what is wrong)");
+            }
+            owner[t] = who;
+            if (free[t]) {
+                throw emu::InputError("volume " + m_label.volser + ": the F5 DSCB calls " +
+                                      track_text(t) + " free, but " + who +
+                                      " holds it: the VTOC is inconsistent and nothing is "
+                                      "written (m44 pack check lists what is wrong)");
+            }
+        }
+    };
+    own(0, 1, "the volume label track");
+    own(f4.vtoc_extent.first_track(), f4.vtoc_extent.tracks(), "the VTOC");
+    for (const Slot& slot : vtoc) {
+        if (slot.dscb.format() == DscbFormat::f1) {
+            const DatasetInfo dataset = dataset_at(vtoc, slot);
+            for (const Extent& extent : dataset.extents) {
+                own(extent.first_track(), extent.tracks(),
+                    "dataset " + dataset.f1.dsname + " (extent " + std::to_string(extent.sequence) +
+                        ")");
+            }
+        }
+    }
+}
+
 std::vector<bool> Volume::free_map(const std::vector<Slot>& vtoc) {
     const Format4Dscb f4 = format4();
     if ((f4.vtoc_indicators & vtoci_dos) != 0) {
-        std::vector<bool> map = allocated_map(vtoc);
+        std::vector<bool> map = allocated_map(vtoc, f4);
         map.flip();
+        check_space(vtoc, f4, map);
         return map;
     }
     std::vector<bool> map(volume_tracks, false);
@@ -300,6 +350,7 @@ std::vector<bool> Volume::free_map(const std::vector<Slot>& vtoc) {
         }
         next = decoded.next;
     }
+    check_space(vtoc, f4, map);
     return map;
 }
 

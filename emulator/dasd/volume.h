@@ -133,6 +133,11 @@ private:
     DatasetInfo dataset_at(const std::vector<Slot>& vtoc, const Slot& slot);
     DatasetInfo require(std::string_view dsname);
     std::vector<bool> allocated_map(const std::vector<Slot>& vtoc);
+    std::vector<bool> allocated_map(const std::vector<Slot>& vtoc, const Format4Dscb& f4);
+    // Refuses (InputError naming the track and its owners) a volume whose tracks have two
+    // owners, or whose free map calls an owned track free: checked before space is taken.
+    void check_space(const std::vector<Slot>& vtoc, const Format4Dscb& f4,
+                     const std::vector<bool>& free);
     std::vector<bool> free_map(const std::vector<Slot>& vtoc);
     std::vector<TrackRun> take_space(std::vector<bool>& free, std::uint32_t tracks, SpaceUnit unit,
                                      std::uint32_t max_runs, std::string_view dsname);

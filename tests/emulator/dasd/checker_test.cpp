@@ -1,5 +1,6 @@
 // The strict checker on hand-damaged packs: each finding names cylinder, head, record and
 // dataset; the damage Hercules' tools miss (docs/volumes-2314.md, "The checker") is caught.
+#include "emulator/core/error.h"
 #include "emulator/dasd/pack_checker.h"
 #include "pack_test_support.h"
 
@@ -202,6 +203,40 @@ TEST(Checker, NoVolumeLabel) {
     const CheckReport report = check_pack(image);
     ASSERT_FALSE(report.accepted());
     EXPECT_NE(report.findings.back().text().find("cyl 0 head 0 rec 3 no VOL1"), std::string::npos);
+}
+
+} // namespace
+} // namespace emu::dasd
+
+namespace emu::dasd {
+namespace {
+
+// Issue 16: a writer did not check the volume first, so an F5 that called DATA.SEQ's first
+// track free let the next allocation write over it. Every write that takes or gives space now
+// checks the VTOC's space first and refuses a volume that breaks it, writing nothing.
+TEST(Checker, AWriterRefusesAVolumeWhoseF5CallsAllocatedTracksFree) {
+    Damaged pack;
+    const Cchhr f5_at{0, 1, 2};
+    Format5Dscb f5 = Format5Dscb::decode(pack.dscb(f5_at));
+    f5.extents[25] = FreeExtent{20, 0, 1}; // DATA.SEQ's first track, cylinder 1 head 0
+    pack.put_dscb(f5_at, f5.encode());
+    pack.image->sync();
+    const std::string before = test::read_file(pack.path);
+    try {
+        pack.volume->put_sequential("DATA.NEW", fb80, {}, {pattern(3520, 9)});
+        FAIL() << "the write went ahead";
+    } catch (const emu::InputError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "volume DMG001: the F5 DSCB calls track 20 (cylinder 1 head 0) free, but "
+                  "dataset DATA.SEQ (extent 0) holds it: the VTOC is inconsistent and nothing is "
+                  "written (m44 pack check lists what is wrong)");
+    }
+    EXPECT_THROW(pack.volume->allocate("DATA.TWO", fb80, SpaceRequest{SpaceUnit::tracks, 1, 0, 1}),
+                 emu::InputError);
+    EXPECT_THROW(pack.volume->extend("DATA.LIB", 1), emu::InputError);
+    EXPECT_THROW(pack.volume->remove("DATA.LIB"), emu::InputError);
+    pack.image->sync();
+    EXPECT_EQ(test::read_file(pack.path), before);
 }
 
 } // namespace
