@@ -18,9 +18,12 @@
 #include "frontend/window/display_window.h"
 #include "tapes/embedded_decks.h"
 
+#include <array>
 #include <cctype>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -107,20 +110,41 @@ void write_core_map(const std::filesystem::path& path, const anim::CoreSnapshot&
     }
 }
 
-// The job's own folders start empty, so that no picture of an earlier run is left among them;
-// a fresh pack every run (the same inputs, the same bytes). Returns the pack's path.
+// The names a run writes in its output folder.
+constexpr std::array<const char*, 7> run_results{
+    "faces",           "film", "anim01.2314", "report.txt", "listing.txt", "core_map_busiest.png",
+    "core_map_end.png"};
+
+// A run writes into a staging folder beside the old results (OUT/.partial, made empty: what a
+// killed run left there goes) and replaces them only when it has finished: a run killed part way
+// leaves the previous results whole. A fresh pack every run (the same inputs, the same bytes).
+// Returns the staging folder.
 std::filesystem::path fresh_output(const std::filesystem::path& out) {
-    std::filesystem::remove_all(out / "faces");
-    std::filesystem::remove_all(out / "film");
-    std::filesystem::create_directories(out / "faces");
-    const std::filesystem::path pack_path = out / "anim01.2314";
-    std::filesystem::remove(pack_path);
+    const std::filesystem::path staging = out / ".partial";
+    std::filesystem::remove_all(staging);
+    std::filesystem::create_directories(staging / "faces");
     // The operator's utility: a new volume ANIM01, as m44 pack init writes it.
-    dev::CkdImage image = dev::CkdImage::create(pack_path);
+    dev::CkdImage image = dev::CkdImage::create(staging / "anim01.2314");
     emu::dasd::ImageVolumeStore store(image);
     emu::dasd::Volume::init(store, "ANIM01", "M44");
     image.sync();
-    return pack_path;
+    return staging;
+}
+
+// The finished run's results take the old ones' places, one rename each.
+void publish(const std::filesystem::path& staging, const std::filesystem::path& out) {
+    if (const char* hook = std::getenv("M44_TEST_KILL_BEFORE_PUBLISH"); hook && *hook == '1') {
+        std::raise(SIGKILL); // the tests' stand-in for a kill at the worst moment
+    }
+    for (const char* name : run_results) {
+        const std::filesystem::path made = staging / name;
+        if (!std::filesystem::exists(made)) {
+            continue;
+        }
+        std::filesystem::remove_all(out / name);
+        std::filesystem::rename(made, out / name);
+    }
+    std::filesystem::remove_all(staging);
 }
 
 // The film the 835 exposed.
@@ -162,7 +186,8 @@ void print_summary(const std::filesystem::path& out, const anim::MotionJobReport
               << "\n2250 faces: " << faces << " images in " << (out / "faces").string()
               << "\n835 film: " << film_summary.frames << " frames in " << (out / "film").string();
     if (film_summary.contact_sheet) {
-        std::cout << ", contact sheet " << film_summary.contact_sheet->string();
+        std::cout << ", contact sheet "
+                  << (out / "film" / film_summary.contact_sheet->filename()).string();
     }
     std::cout << "\ncore maps: " << (out / "core_map_busiest.png").string() << ", "
               << (out / "core_map_end.png").string() << "\nthe pack: " << pack_path.string()
@@ -200,22 +225,6 @@ int main_job(Args args) {
     }
 
     const std::filesystem::path out = options.value("--out").value_or("m44-out");
-    const std::filesystem::path pack_path = fresh_output(out);
-
-    std::ostringstream paper;
-    emu::HostBindings host{
-        .printer_paper = &paper, .console_paper = &std::cout, .console_keyboard = nullptr};
-    emu::Installation installation(config, host);
-    std::cout << installation.describe() << "\n1052 console:\n";
-    installation.disk(0).mount(dev::CkdImage::open(pack_path));
-    emu::DatasetServices services(installation);
-    services.mount(0);
-    anim::Libraries libraries(installation, services, 0);
-    const emu::Ticks format_start = installation.supervisor().now();
-    libraries.format();
-    const emu::Ticks format_ns = installation.supervisor().now() - format_start;
-    anim::ArrayArea area(installation.supervisor());
-
     std::unique_ptr<front::DisplayWindow> window;
     if (options.flag("--window")) {
         std::string error;
@@ -225,15 +234,35 @@ int main_job(Args args) {
             return exit_failure;
         }
     }
-    FaceSink faces(out / "faces", window.get(), options.flag("--step"));
+    // Everything is checked: from here the results are made beside the old ones.
+    const std::filesystem::path staging = fresh_output(out);
+    const std::filesystem::path pack_path = out / "anim01.2314";
+
+    std::ostringstream paper;
+    emu::HostBindings host{
+        .printer_paper = &paper, .console_paper = &std::cout, .console_keyboard = nullptr};
+    emu::Installation installation(config, host);
+    std::cout << installation.describe() << "\n1052 console:\n";
+    installation.disk(0).mount(dev::CkdImage::open(staging / "anim01.2314"));
+    emu::DatasetServices services(installation);
+    services.mount(0);
+    anim::Libraries libraries(installation, services, 0);
+    const emu::Ticks format_start = installation.supervisor().now();
+    libraries.format();
+    const emu::Ticks format_ns = installation.supervisor().now() - format_start;
+    anim::ArrayArea area(installation.supervisor());
+
+    FaceSink faces(staging / "faces", window.get(), options.flag("--step"));
     const anim::MotionJobReport report =
         anim::run_motion_job(installation, services, libraries, area, deck, deck_name, job, &faces);
     libraries.close();
     installation.printer().flush();
     installation.disk(0).pack()->sync();
 
-    const front::FilmSummary film_summary = write_film(installation, out / "film");
-    write_results(out, report, paper.str(), format_ns);
+    const front::FilmSummary film_summary = write_film(installation, staging / "film");
+    write_results(staging, report, paper.str(), format_ns);
+    installation.disk(0).unmount();
+    publish(staging, out);
     print_summary(out, report, format_ns, faces.count(), film_summary, pack_path);
     return report.load.load ? exit_ok : exit_failure;
 }

@@ -211,6 +211,11 @@ m44_bench(m44_bench SOURCES ${bench_sources}
           m44_display_2250)
 target_compile_definitions(m44_bench PRIVATE M44_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+add_test(NAME cli.run_killed_keeps_results
+  COMMAND ${CMAKE_COMMAND} -DM44=$<TARGET_FILE:m44> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/killed_run
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/frontend/run_killed_keeps_results.cmake)
+set_tests_properties(cli.run_killed_keeps_results PROPERTIES LABELS cli)
+
 function(m44_keeps_output_test name expect)
   add_test(NAME cli.${name}
     COMMAND ${CMAKE_COMMAND} -DM44=$<TARGET_FILE:m44> -DWORK=${CMAKE_CURRENT_BINARY_DIR}
