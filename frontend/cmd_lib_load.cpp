@@ -83,6 +83,10 @@ int lib_load(Args args) {
         }
         std::cout << "core map drawn in " << png << "\n";
     }
+    if (!report.load) {
+        // The refusal is in the listing and the report above; the reason goes to stderr too.
+        std::cerr << "m44 lib load: " << deck_path << ": " << report.error << "\n";
+    }
     return report.load ? exit_ok : exit_failure;
 }
 

@@ -33,7 +33,9 @@ execute_process(COMMAND "${M44}" lib load "${pack}" "${DECK}" RESULT_VARIABLE rc
 if(rc EQUAL 0)
   message(FATAL_ERROR "loading the deck twice was not refused:\n${out}")
 endif()
-string(FIND "${out}${err}" "ALREADY IN THE LIBRARY" at)
-if(at EQUAL -1)
-  message(FATAL_ERROR "the second load did not say why:\n${out}\n${err}")
+# The reason is on stderr (issue 16: it went to stdout only), naming the deck.
+string(FIND "${err}" "m44 lib load: ${DECK}: " at)
+string(FIND "${err}" "ALREADY IN THE LIBRARY" why)
+if(at EQUAL -1 OR why EQUAL -1)
+  message(FATAL_ERROR "the second load did not say why on stderr:\n${out}\n${err}")
 endif()
