@@ -470,7 +470,15 @@ void Loader::check_sequence(Plan& p, const SequenceItem& q) {
         const SequenceItem& m_q;
     } referees(*this, p, q);
     const int frames = detail::sequence_card(q.code).check(referees, q);
-    p.frames = std::clamp(frames, 0, 0xFFFF);
+    // The frame count is a halfword of the sequence's index row (layouts.md section 11): a
+    // sequence of more frames is refused here, not stored cut to 65,535.
+    if (frames > 0xFFFF) {
+        refuse(p, "", p.card,
+               "its frames come to " + std::to_string(frames) +
+                   "; a sequence holds at most 65535 (the frame count of its index row is a "
+                   "halfword)");
+    }
+    p.frames = std::max(frames, 0);
     remember(p, Known{.kind = static_cast<std::uint8_t>(q.code), .frames = p.frames});
 }
 

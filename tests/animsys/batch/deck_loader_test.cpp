@@ -251,6 +251,28 @@ TEST_F(DeckLoaderTest, RS7_TakenNamesAndReplacing) {
     EXPECT_EQ(lib.fetch_sequence("RUN")[0][7], 2); // the new IF
 }
 
+// Issue 16: a sequence whose frames pass the index row's halfword was stored cut to 65,535 (and
+// the main job refused it later). It is refused at load time, naming the card, and nothing is
+// stored. RUN has 21 frames, so NC=4000 repeats make 84,000.
+TEST_F(DeckLoaderTest, ASequenceOfMoreFramesThanTheIndexHoldsIsRefused) {
+    load_shipped_and_map();
+    const std::vector<ControlRow> before = controls();
+    const std::string error =
+        error_of(deck_of({statement("SEQ", "NAME=HUGE,CODE=SSS,SEQ=RUN,NC=4000"), "END"}));
+    EXPECT_EQ(error, "card 1 (SEQ HUGE): its frames come to 84000; a sequence holds at most 65535 "
+                     "(the frame count of its index row is a halfword)");
+    expect_same(before, controls());
+    EXPECT_FALSE(lib.find(IndexId::seq, "HUGE").has_value());
+    // 3120 repeats, 65,520 frames, still fit.
+    const LoadReport fits =
+        load_deck(*t.machine, area, lib,
+                  deck_of({statement("SEQ", "NAME=BIG,CODE=SSS,SEQ=RUN,NC=3120"), "END"}));
+    ASSERT_EQ(fits.items.size(), 1U);
+    // The frame count, a halfword in the first two index-specific bytes: 65,520 = X'FFF0'.
+    EXPECT_EQ(lib.find(IndexId::seq, "BIG")->specific[0], 0xFF);
+    EXPECT_EQ(lib.find(IndexId::seq, "BIG")->specific[1], 0xF0);
+}
+
 // R-Q2: the sequences go into one in-core table as they are read; it is freed with the arrays.
 TEST_F(DeckLoaderTest, RQ2_SequencesGoIntoOneTableInCore) {
     const AreaUsage usage = area.usage();
