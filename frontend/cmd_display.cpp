@@ -200,7 +200,8 @@ int display(Args args) {
     }
     const std::string& path = options.words().front();
     const std::string image = emu::read_host_file(path, "2250 buffer image");
-    if (image.empty() || image.size() > storage_bytes - image_at) {
+    if (image.empty() || image.size() > config.buffer_bytes ||
+        image.size() > storage_bytes - image_at) {
         std::cerr << "m44 display: " << path << ": " << image.size()
                   << " bytes; a buffer image has 1 to " << config.buffer_bytes << " bytes\n";
         return exit_failure;

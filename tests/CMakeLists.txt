@@ -216,6 +216,11 @@ add_test(NAME cli.run_killed_keeps_results
           -P ${CMAKE_CURRENT_SOURCE_DIR}/frontend/run_killed_keeps_results.cmake)
 set_tests_properties(cli.run_killed_keeps_results PROPERTIES LABELS cli)
 
+add_test(NAME cli.display_buffer_too_big
+  COMMAND ${CMAKE_COMMAND} -DM44=$<TARGET_FILE:m44> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/display_big
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/frontend/display_buffer_too_big.cmake)
+set_tests_properties(cli.display_buffer_too_big PROPERTIES LABELS cli)
+
 function(m44_keeps_output_test name expect)
   add_test(NAME cli.${name}
     COMMAND ${CMAKE_COMMAND} -DM44=$<TARGET_FILE:m44> -DWORK=${CMAKE_CURRENT_BINARY_DIR}
