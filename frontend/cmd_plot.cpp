@@ -14,6 +14,10 @@ namespace front::cli {
 
 namespace {
 
+// The largest frame image: 8192 pixels a side (--fine 8 on the 1,024 raster, --fine 2 on the
+// 4,096), about 0.3 GB of exposure for one frame while it is drawn (docs/reliability.md).
+constexpr int max_image_side = 8'192;
+
 std::optional<int> parse_int(std::string_view text) {
     int value = 0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
@@ -105,6 +109,14 @@ int plot(Args args) {
             throw UsageError("--fine " + *fine + ": give 1 to 8 image pixels a point");
         }
         film.fine = *n;
+    }
+    // Refused up front: an image side past this is gigabytes of memory for one frame (--fine 8
+    // --raster 4096 would be 32768 pixels across, 5.5 GB).
+    if (film.fine * config.raster > max_image_side) {
+        throw UsageError("--fine " + std::to_string(film.fine) + " --raster " +
+                         std::to_string(config.raster) + ": the frames would be " +
+                         std::to_string(film.fine * config.raster) + " pixels across; at most " +
+                         std::to_string(max_image_side) + " (--fine N times --raster R)");
     }
 
     return run_plot(options.words()[0], config, film);

@@ -92,6 +92,10 @@ endforeach()
 string(CONCAT unknown_subcommand "m44: unknown subcommand 'frobnicate'\\n"
   "usage: m44 SUBCOMMAND [ARGUMENTS]; m44 --help lists the subcommands\\n")
 m44_cli_test(unknown_subcommand ARGS frobnicate EXIT 2 STDERR "${unknown_subcommand}")
+# Issue 16: --fine 8 --raster 4096 took 5.5 GB for one frame; refused before the tape is read.
+m44_cli_test(plot_image_too_large ARGS plot no_such.aws out --fine 8 --raster 4096 EXIT 2
+  STDERR "m44 plot: --fine 8 --raster 4096: the frames would be 32768 pixels across; at most 8192 (--fine N times --raster R)\n"
+  USAGE plot)
 m44_cli_test(no_verb ARGS pack EXIT 2
   STDERR "m44 pack: give init, ls, put, get or check\\n" USAGE pack)
 m44_cli_test(option_without_value ARGS run --out EXIT 2
