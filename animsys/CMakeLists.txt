@@ -42,6 +42,8 @@ m44_library(m44_animsys SOURCES
   scene/envelope.cpp
   scene/placement.cpp
   scene/scene_frames.cpp
+  scene/camera.cpp
+  scene/mask.cpp
   batch/deck.cpp
   batch/deck_cards.cpp
   batch/deck_items.cpp

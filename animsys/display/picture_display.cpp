@@ -249,7 +249,7 @@ void trace_picture(ArrayArea& area, const Picture& picture, PictureSink& sink, b
     if (charge) {
         called.emplace(area, Group::trace);
     }
-    sink.viewport(gfx::Viewport{});
+    sink.viewport(picture.options.viewport);
     trace_contents(area, picture, sink, charge);
     const std::string& title = picture.options.title;
     if (!title.empty()) {

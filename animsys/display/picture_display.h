@@ -50,6 +50,9 @@ struct PictureOptions {
     bool flesh = true;
     bool hinge_markers = true; // markers on hinge rows with I = 1 (FMT4 HINGES VISIBLE)
     std::string title;         // one line above the picture area; empty: none
+    // The viewport the contents are drawn through (and scissored to): by default the picture
+    // area onto itself; a scene frame's is its lens's (animsys/scene/camera.h).
+    emu::graphics::Viewport viewport{};
 };
 
 // A picture: UPIC arrays in core (UPIC, TCC or ACC blocks), drawn in the order given.

@@ -146,11 +146,13 @@ std::size_t SceneFrames::State::sequence(const Act& a) {
     return sequences.size() - 1;
 }
 
-// A curve in core (the array area's chain searched by kind and name), or read from its library
-// through CC.INDEX.
 ArrayHandle SceneFrames::State::curve(const Act& a, const std::string& name, ArrayKind kind,
                                       const Column& c) {
-    const std::string where = at(a, a.row + 1, c);
+    return scene_curve(area, libraries, name, kind, at(a, a.row + 1, c), owned);
+}
+
+ArrayHandle scene_curve(ArrayArea& area, Libraries& libraries, const std::string& name,
+                        ArrayKind kind, const std::string& where, std::vector<ArrayHandle>& owned) {
     std::uint64_t walked = 0;
     std::uint64_t candidates = 0;
     for (const BlockInfo& b : area.blocks()) {
@@ -487,6 +489,23 @@ int SceneFrames::last_frame() const {
 bool SceneFrames::cyclic(std::string_view activity) const {
     const State& s = *m_state;
     return s.sequences[s.act(activity).sequence].frames->cyclic();
+}
+
+int SceneFrames::activity_row(std::string_view activity) const {
+    const State& s = *m_state;
+    for (std::size_t i = 0; i < s.acts.size(); ++i) {
+        if (s.acts[i].a.name == activity) {
+            charges::names_compared(s.area.supervisor(), i + 1);
+            return s.acts[i].row;
+        }
+    }
+    charges::names_compared(s.area.supervisor(), s.acts.size());
+    return 0;
+}
+
+std::pair<int, int> SceneFrames::frames(std::string_view activity) const {
+    const Act& a = m_state->act(activity);
+    return {a.a.f0, a.a.ff};
 }
 
 Rectangle SceneFrames::envelope(std::string_view activity) const {

@@ -58,6 +58,12 @@ struct PlacedPicture {
 
 void free_placed(ArrayArea& area, std::vector<PlacedPicture>& placed);
 
+// A control curve a row names: in core (the array area's chain searched by kind and name, charged)
+// or read from its library through CC.INDEX, its kind checked; a curve read is added to `owned`
+// (the caller frees it). emu::InputError `where` + the reason. For activities and the camera.
+ArrayHandle scene_curve(ArrayArea& area, Libraries& libraries, const std::string& name,
+                        ArrayKind kind, const std::string& where, std::vector<ArrayHandle>& owned);
+
 class SceneFrames {
 public:
     // Reads the table's rows from core and checks every activity before anything is computed:
@@ -84,6 +90,10 @@ public:
     Placement placement(std::string_view activity, int f);
     // R-T1: whether the activity runs its sequence round (declared cyclic) or freezes.
     bool cyclic(std::string_view activity) const;
+    // The activity's main row (0: the scene has none of that name: the names compared,
+    // charged) and its frames f0, ff; for the camera (R-K1, column 2).
+    int activity_row(std::string_view activity) const;
+    std::pair<int, int> frames(std::string_view activity) const;
 
 private:
     struct State;
