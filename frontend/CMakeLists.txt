@@ -31,8 +31,11 @@ m44_library(m44_cli_run SOURCES cmd_run.cpp DEPENDS m44_cli_lib m44_film m44_win
 # `m44 play`: the buffer loads a main job kept on the pack, played on the 2250 (and the window).
 m44_library(m44_cli_play SOURCES cmd_play.cpp DEPENDS m44_cli_lib m44_window)
 
+# `m44 scene`: a scene's frames through its camera on the 2250, and their faces as images.
+m44_library(m44_cli_scene SOURCES cmd_scene.cpp DEPENDS m44_cli_lib m44_image m44_raster)
+
 # `m44 study overlays`: the main job at every overlay area, its table and its chart (SVG text).
 m44_library(m44_cli_study SOURCES cmd_study.cpp study_chart.cpp DEPENDS m44_cli m44_animsys)
 
 m44_program(m44 SOURCES m44_main.cpp
-  DEPENDS m44_cli m44_cli_display m44_cli_plot m44_cli_lib m44_cli_run m44_cli_play m44_cli_study)
+  DEPENDS m44_cli m44_cli_display m44_cli_plot m44_cli_lib m44_cli_run m44_cli_play m44_cli_scene m44_cli_study)

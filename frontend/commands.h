@@ -63,6 +63,7 @@ const Command& list_command_line();
 const Command& config_command_line();
 const Command& deck_command_line();
 const Command& play_command_line();
+const Command& scene_command_line();
 
 // A small option reader: "--name value" pairs and bare words, in order. An unknown option, an
 // option without its value and an option given twice are UsageErrors naming the option.

@@ -18,10 +18,10 @@ using front::cli::Command;
 
 // The subcommands, in the order `m44 --help` lists them.
 constexpr const Command& (*subcommands[])() = {
-    front::cli::run_command_line,     front::cli::play_command_line,  front::cli::list_command_line,
-    front::cli::config_command_line,  front::cli::study_command_line, front::cli::lib_command_line,
-    front::cli::pack_command_line,    front::cli::tape_command_line,  front::cli::plot_command_line,
-    front::cli::display_command_line, front::cli::deck_command_line,
+    front::cli::run_command_line,  front::cli::play_command_line,    front::cli::scene_command_line,
+    front::cli::list_command_line, front::cli::config_command_line,  front::cli::study_command_line,
+    front::cli::lib_command_line,  front::cli::pack_command_line,    front::cli::tape_command_line,
+    front::cli::plot_command_line, front::cli::display_command_line, front::cli::deck_command_line,
 };
 
 void print_help() {

@@ -171,6 +171,14 @@ add_test(NAME cli.lib_load_flow
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/lib_load_flow -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/frontend/lib_load_flow.cmake)
 set_tests_properties(cli.lib_load_flow PROPERTIES LABELS cli)
+# R-K1-R-K4, R-D1-R-D3: a scene through its camera, through the binary.
+add_test(NAME cli.scene_flow
+         COMMAND ${CMAKE_COMMAND} -DM44=$<TARGET_FILE:m44>
+                 -DDECK=${PROJECT_SOURCE_DIR}/tapes/decks/manwoman.deck
+                 -DSCENE_DECK=${CMAKE_CURRENT_SOURCE_DIR}/frontend/scene_street.deck
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/scene_flow -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/frontend/scene_flow.cmake)
+set_tests_properties(cli.scene_flow PROPERTIES LABELS cli)
 m44_cli_test(lib_usage_error ARGS lib ls EXIT 2 STDERR "m44 lib ls: needs PACK\\n" USAGE lib)
 # A size the Model 44 cannot have is the installation's configuration error (exit 1); a SIZE
 # that is no size at all is a usage error (exit 2).

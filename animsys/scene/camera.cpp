@@ -90,9 +90,9 @@ LensWindow lens_window(ArrayArea& area, Lens lens) {
     const Aperture a = aperture(lens);
     const Real4 six = Real4::from_bits(0x4160'0000);
     // HH = 6 * H / W: LE, ME, DE, STE (the apertures the compiler's rounded constants).
-    const Real4 hh = fpu.store(fpu.divide(
-        fpu.multiply(fpu.load(six), Real4::constant(a.height), Operand::storage),
-        Real4::constant(a.width), Operand::storage));
+    const Real4 hh = fpu.store(
+        fpu.divide(fpu.multiply(fpu.load(six), Real4::constant(a.height), Operand::storage),
+                   Real4::constant(a.width), Operand::storage));
     return {fpu.store(fpu.load(six)), hh};
 }
 
@@ -156,8 +156,7 @@ struct CameraFrames::State {
 
     std::string at(const Instruction& i, int row, const Column& c) const {
         return "SCENE " + scene.scene() + ", CAMERA INSTRUCTION " + i.c.name + " (ROW " +
-               std::to_string(row) + ", COLUMN " + std::to_string(c.number) + ", " + c.name +
-               "): ";
+               std::to_string(row) + ", COLUMN " + std::to_string(c.number) + ", " + c.name + "): ";
     }
     void check(Instruction& i);
     ArrayHandle mask(const Instruction& i, const PicName& name);
@@ -230,24 +229,20 @@ void CameraFrames::State::check(Instruction& i) {
             {emu::Op::LH, 1}, {emu::Op::CH, 1}, {emu::Op::BC_not_taken, 1}});
         if (n < 2) {
             throw emu::InputError(at(i, cont, col) + col.name + " " + name + " HAS " +
-                                  std::to_string(std::max(n, 0)) +
-                                  (n == 1 ? " POINT" : " POINTS") +
+                                  std::to_string(std::max(n, 0)) + (n == 1 ? " POINT" : " POINTS") +
                                   "; A CONTROL CURVE NEEDS 2 OR MORE");
         }
     };
     if (!c.tcc.empty()) {
-        i.tcc = scene_curve(area, libraries, c.tcc, ArrayKind::tcc, at(i, cont, tcc_column),
-                            owned);
+        i.tcc = scene_curve(area, libraries, c.tcc, ArrayKind::tcc, at(i, cont, tcc_column), owned);
         points(tcc_column, c.tcc, ControlPathCurve(area, *i.tcc).point_count());
     }
     if (!c.rcc.empty()) {
-        i.rcc = scene_curve(area, libraries, c.rcc, ArrayKind::rcc, at(i, cont, rcc_column),
-                            owned);
+        i.rcc = scene_curve(area, libraries, c.rcc, ArrayKind::rcc, at(i, cont, rcc_column), owned);
         points(rcc_column, c.rcc, RotationScaleCurve(area, *i.rcc).rows_used() + 1);
     }
     if (!c.scc.empty()) {
-        i.scc = scene_curve(area, libraries, c.scc, ArrayKind::scc, at(i, cont, scc_column),
-                            owned);
+        i.scc = scene_curve(area, libraries, c.scc, ArrayKind::scc, at(i, cont, scc_column), owned);
         points(scc_column, c.scc, RotationScaleCurve(area, *i.scc).rows_used() + 1);
     }
     if (!c.mask.a.empty() || !c.mask.b.empty()) {
@@ -270,8 +265,8 @@ CameraWindow CameraFrames::State::window(const Instruction& i, int f) {
         const Placement p = scene.placement(i.c.tracked, std::clamp(f, f0, ff));
         const Rectangle e = scene.envelope(i.c.tracked);
         const UpicArray::PointE c = p.map.apply(fpu, {p.pivot.x, p.pivot.y});
-        const Real4 theta = p.tied ? fpu.store(fpu.add(fpu.load(p.dtheta), p.phi, Operand::storage))
-                                   : p.dtheta;
+        const Real4 theta =
+            p.tied ? fpu.store(fpu.add(fpu.load(p.dtheta), p.phi, Operand::storage)) : p.dtheta;
         const Real4 hw2 = fpu.store(fpu.add(fpu.load(work->get_e(0)), work->get_e(0)));
         const Real4 hh2 = fpu.store(fpu.add(fpu.load(work->get_e(4)), work->get_e(4)));
         const Real4 kx = fpu.store(fpu.divide(
@@ -280,7 +275,8 @@ CameraWindow CameraFrames::State::window(const Instruction& i, int f) {
             fpu.subtract(fpu.load(e.ymax), e.ymin, Operand::storage), hh2, Operand::storage));
         const bool wider = fpu.compare(fpu.load(kx), ky, Operand::storage) != emu::HfpCompare::low;
         area.supervisor().charge(wider ? emu::Op::BC_taken : emu::Op::BC_not_taken);
-        const Real4 s = fpu.store(fpu.multiply(fpu.load(p.scale), wider ? kx : ky, Operand::storage));
+        const Real4 s =
+            fpu.store(fpu.multiply(fpu.load(p.scale), wider ? kx : ky, Operand::storage));
         return {c.x, c.y, theta, s};
     }
     // An empty activity (R-K1): E the rest window, its centre the origin; linear from E0 to Ef
@@ -325,8 +321,8 @@ CameraFrames::CameraFrames(ArrayArea& area, Libraries& libraries, const CameraTa
     int row = 1;
     for (std::size_t k = 0; k < list.size(); ++k) {
         if (k > 0 && list[k].f0 != list[k - 1].ff + 1) {
-            s.gaps.push_back({list[k - 1].ff + 1, list[k].f0 - 1, row, list[k - 1].name,
-                              list[k].name});
+            s.gaps.push_back(
+                {list[k - 1].ff + 1, list[k].f0 - 1, row, list[k - 1].name, list[k].name});
             row += 2;
         }
         Instruction i;
@@ -360,8 +356,8 @@ std::string CameraFrames::gap_warning() const {
     for (std::size_t k = 0; k < s.gaps.size(); ++k) {
         const CameraGap& g = s.gaps[k];
         text += (k > 0 ? "; " : "") + frames_text(g.f0, g.ff) + " (VACANT ROWS " +
-                std::to_string(g.row) + "-" + std::to_string(g.row + 1) + ", BETWEEN " +
-                g.before + " AND " + g.after + ")";
+                std::to_string(g.row) + "-" + std::to_string(g.row + 1) + ", BETWEEN " + g.before +
+                " AND " + g.after + ")";
     }
     return text + ". GOING ON FILLS THEM BY LINEAR INTERPOLATION";
 }
@@ -428,20 +424,22 @@ CameraView CameraFrames::view(int f, bool fill_gaps) {
                     std::to_string(v.row + 1) + ", BETWEEN " + before->c.name + " AND " +
                     after->c.name + ")";
     } else if (after != nullptr) {
-        v.warning = scene + "FRAME " + std::to_string(f) + " IS BEFORE THE FIRST CAMERA INSTRUCTION " +
-                    after->c.name + " (" + frames_text(after->c.f0, after->c.ff) + ")";
+        v.warning = scene + "FRAME " + std::to_string(f) +
+                    " IS BEFORE THE FIRST CAMERA INSTRUCTION " + after->c.name + " (" +
+                    frames_text(after->c.f0, after->c.ff) + ")";
     } else {
         v.instruction = before->c.name;
-        v.warning = scene + "FRAME " + std::to_string(f) + " IS AFTER THE LAST CAMERA INSTRUCTION " +
-                    before->c.name + " (" + frames_text(before->c.f0, before->c.ff) + ")";
+        v.warning = scene + "FRAME " + std::to_string(f) +
+                    " IS AFTER THE LAST CAMERA INSTRUCTION " + before->c.name + " (" +
+                    frames_text(before->c.f0, before->c.ff) + ")";
     }
     if (!fill_gaps) {
         return v;
     }
     if (before == nullptr || after == nullptr) {
         // Before the first or after the last: the nearest instruction's window held.
-        v.window = before != nullptr ? s.window(*before, before->c.ff)
-                                     : s.window(*after, after->c.f0);
+        v.window =
+            before != nullptr ? s.window(*before, before->c.ff) : s.window(*after, after->c.f0);
     } else {
         // "linear interpolation activities will be generated to fill in from Ef(CIi) to
         // E0(CIi+1)": the windows the two give at their frames next to the gap, T = (F - FFi) /
@@ -477,11 +475,11 @@ Picture view_pictures(ArrayArea& area, std::vector<PlacedPicture>& placed, const
     for (std::size_t k = 0; k < order.size(); ++k) {
         order[k] = k;
     }
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-        return placed[x].cel > placed[y].cel;
-    });
-    area.supervisor().charge(std::vector<emu::OpCount>{
-        {emu::Op::LH, 2 * order.size()}, {emu::Op::CH, order.size()}, {emu::Op::BC_not_taken, order.size()}});
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t x, std::size_t y) { return placed[x].cel > placed[y].cel; });
+    area.supervisor().charge(std::vector<emu::OpCount>{{emu::Op::LH, 2 * order.size()},
+                                                       {emu::Op::CH, order.size()},
+                                                       {emu::Op::BC_not_taken, order.size()}});
     std::optional<MaskOutline> mask;
     if (view.mask) {
         mask = read_mask(area, *view.mask);

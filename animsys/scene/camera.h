@@ -68,7 +68,7 @@ struct CameraView {
     int row = 0;             // its main row; in a gap the first vacant row (0 when none)
     // Empty in a gap not filled: the frame has no camera and cannot be output.
     std::optional<CameraWindow> window;
-    std::string warning; // a gap's warning, naming its frames; empty otherwise
+    std::string warning;             // a gap's warning, naming its frames; empty otherwise
     std::optional<ArrayHandle> mask; // R-K2: the closed UPIC over the lens (lens inches)
     Affine map;                      // table inches to lens inches (the inverse of the window)
 };

@@ -40,10 +40,9 @@ Real4 cross(emu::Fpu& fpu, Real4 ax, Real4 ay, Real4 bx, Real4 by) {
 
 // P + T D: LE, ME, AE, STE an axis.
 Point along(emu::Fpu& fpu, Point p, Real4 dx, Real4 dy, Real4 t) {
-    return {fpu.store(fpu.add(fpu.multiply(fpu.load(dx), t, Operand::storage), p.x,
-                              Operand::storage)),
-            fpu.store(fpu.add(fpu.multiply(fpu.load(dy), t, Operand::storage), p.y,
-                              Operand::storage))};
+    return {
+        fpu.store(fpu.add(fpu.multiply(fpu.load(dx), t, Operand::storage), p.x, Operand::storage)),
+        fpu.store(fpu.add(fpu.multiply(fpu.load(dy), t, Operand::storage), p.y, Operand::storage))};
 }
 
 // The crossing-number test: for each edge whose ends lie on either side of the line Y = MY
@@ -79,7 +78,8 @@ void check_mask(ArrayArea& area, ArrayHandle mask, const std::string& where) {
     const std::string what = where + "MASK " + area.name(mask);
     const int first = u.first_flesh_row();
     const int nu = u.rows_used();
-    supervisor.charge(std::vector<emu::OpCount>{{emu::Op::LH, 4}, {emu::Op::SR, 1}, {emu::Op::CH, 1}});
+    supervisor.charge(
+        std::vector<emu::OpCount>{{emu::Op::LH, 4}, {emu::Op::SR, 1}, {emu::Op::CH, 1}});
     if (nu - first + 1 < 4) {
         throw emu::InputError(what + ": HAS " + std::to_string(std::max(nu - first + 1, 0)) +
                               " POINTS; A CLOSED CURVE NEEDS 4 OR MORE (A TRIANGLE AND ITS "
@@ -103,9 +103,9 @@ void check_mask(ArrayArea& area, ArrayHandle mask, const std::string& where) {
                         fpu.compare(fpu.load(q.y), p.y, Operand::storage) == HfpCompare::equal;
     supervisor.charge(std::vector<emu::OpCount>{{emu::Op::BC_not_taken, 2}});
     if (!closed || !same(p, q)) {
-        throw emu::InputError(what + ", ROW " + std::to_string(nu) + ": NOT CLOSED: ITS LAST POINT " +
-                              point_text(q) + " IS NOT ITS FIRST " + point_text(p) + " (ROW " +
-                              std::to_string(first) + ")");
+        throw emu::InputError(
+            what + ", ROW " + std::to_string(nu) + ": NOT CLOSED: ITS LAST POINT " + point_text(q) +
+            " IS NOT ITS FIRST " + point_text(p) + " (ROW " + std::to_string(first) + ")");
     }
 }
 
@@ -167,8 +167,10 @@ std::vector<MaskPiece> clip_segment(ArrayArea& area, const MaskOutline& mask, Po
         }
         // Into the sorted list (insertion: CE and BC a place passed, the moves L, ST).
         std::size_t at = ts.size();
-        while (at > 1 && fpu.compare(fpu.load(t), ts[at - 1], Operand::storage) == HfpCompare::low) {
-            supervisor.charge(std::vector<emu::OpCount>{{emu::Op::BC_not_taken, 1}, {emu::Op::L, 1}, {emu::Op::ST, 1}});
+        while (at > 1 &&
+               fpu.compare(fpu.load(t), ts[at - 1], Operand::storage) == HfpCompare::low) {
+            supervisor.charge(std::vector<emu::OpCount>{
+                {emu::Op::BC_not_taken, 1}, {emu::Op::L, 1}, {emu::Op::ST, 1}});
             --at;
         }
         supervisor.charge(emu::Op::BC_taken);
@@ -187,8 +189,8 @@ std::vector<MaskPiece> clip_segment(ArrayArea& area, const MaskOutline& mask, Po
         if (empty) {
             continue;
         }
-        const Real4 tm =
-            fpu.store(fpu.multiply(fpu.add(fpu.load(t0), t1, Operand::storage), half, Operand::storage));
+        const Real4 tm = fpu.store(
+            fpu.multiply(fpu.add(fpu.load(t0), t1, Operand::storage), half, Operand::storage));
         if (!inside(supervisor, fpu, mask, along(fpu, a, dx, dy, tm))) {
             continue;
         }

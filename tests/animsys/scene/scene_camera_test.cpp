@@ -92,8 +92,8 @@ TEST_F(SceneCameraTest, RD3LensWindowsHaveTheAperturesAspect) {
 // 2217, 554.
 TEST_F(SceneCameraTest, RK1RK4CameraPanMovesTheSceneTheOppositeWay) {
     store_box();
-    ActivityTable acts = table({activity("A1", "BOX", 1, 5, unchanged_envelope,
-                                         unchanged_envelope)});
+    ActivityTable acts =
+        table({activity("A1", "BOX", 1, 5, unchanged_envelope, unchanged_envelope)});
     CameraTable cams = cameras({instruction("PAN", 1, 5, {0, 0, 0, 1}, {2, 1, 0, 1})});
     SceneFrames s(area, lib, acts);
     CameraFrames c(area, lib, cams, s, Lens::tv);
@@ -141,8 +141,8 @@ TEST_F(SceneCameraTest, RK1RK4CameraPanMovesTheSceneTheOppositeWay) {
 // (raster 554), x 1.5 U 2558 (639), y 0 511, y 0.5 554.
 TEST_F(SceneCameraTest, RK1ZoomDoublingTheWindowHalvesThePicture) {
     store_box();
-    ActivityTable acts = table({activity("A1", "BOX", 1, 3, unchanged_envelope,
-                                         unchanged_envelope)});
+    ActivityTable acts =
+        table({activity("A1", "BOX", 1, 3, unchanged_envelope, unchanged_envelope)});
     CameraTable cams = cameras({instruction("ZOOM", 1, 3, {0, 0, 0, 1}, {0, 0, 0, 2})});
     SceneFrames s(area, lib, acts);
     CameraFrames c(area, lib, cams, s, Lens::tv);
@@ -166,8 +166,8 @@ TEST_F(SceneCameraTest, RK1ZoomDoublingTheWindowHalvesThePicture) {
 // (426), y 1 U 2387 (596), y 3 U 3069 (767).
 TEST_F(SceneCameraTest, RK1RotatingTheWindowClockwiseTurnsTheFilmCounterclockwise) {
     store_box();
-    ActivityTable acts = table({activity("A1", "BOX", 1, 2, unchanged_envelope,
-                                         unchanged_envelope)});
+    ActivityTable acts =
+        table({activity("A1", "BOX", 1, 2, unchanged_envelope, unchanged_envelope)});
     CameraTable cams = cameras({instruction("TURN", 1, 2, {0, 0, -90, 1}, {0, 0, -90, 1})});
     SceneFrames s(area, lib, acts);
     CameraFrames c(area, lib, cams, s, Lens::tv);
@@ -193,8 +193,8 @@ TEST_F(SceneCameraTest, RK1RotatingTheWindowClockwiseTurnsTheFilmCounterclockwis
 // frame, the box seen at x 0..2, y -1..0.
 TEST_F(SceneCameraTest, RK4HoldKeepsTheWindowEveryFrame) {
     store_box();
-    ActivityTable acts = table({activity("A1", "BOX", 1, 4, unchanged_envelope,
-                                         unchanged_envelope)});
+    ActivityTable acts =
+        table({activity("A1", "BOX", 1, 4, unchanged_envelope, unchanged_envelope)});
     CameraTable cams = cameras({instruction("HOLD", 1, 4, {1, 1, 0, 1}, {1, 1, 0, 1})});
     SceneFrames s(area, lib, acts);
     CameraFrames c(area, lib, cams, s, Lens::tv);
@@ -259,8 +259,8 @@ TEST_F(SceneCameraTest, RK1TrackingFollowsAMovingActivity) {
 // instruction, its row and column 2; nothing is left in core.
 TEST_F(SceneCameraTest, RK1TrackingAMissingActivityIsRefused) {
     store_box();
-    ActivityTable acts = table({activity("A1", "BOX", 1, 5, unchanged_envelope,
-                                         unchanged_envelope)});
+    ActivityTable acts =
+        table({activity("A1", "BOX", 1, 5, unchanged_envelope, unchanged_envelope)});
     CameraInstruction trk = instruction("TRK", 1, 5, unchanged_envelope, unchanged_envelope);
     trk.tracked = "GHOST";
     CameraTable cams = cameras({instruction("HOLD", 1, 2, unchanged_envelope, unchanged_envelope)});
@@ -292,8 +292,8 @@ TEST_F(SceneCameraTest, RK3OverlappingRangesAreRefusedNamingBoth) {
 // 0, 2.5), every value exact.
 TEST_F(SceneCameraTest, RK3GapIsWarnedThenFilledByLinearInterpolation) {
     store_box();
-    ActivityTable acts = table({activity("A1", "BOX", 1, 7, unchanged_envelope,
-                                         unchanged_envelope)});
+    ActivityTable acts =
+        table({activity("A1", "BOX", 1, 7, unchanged_envelope, unchanged_envelope)});
     CameraTable cams = cameras({instruction("STILL", 1, 2, unchanged_envelope, unchanged_envelope),
                                 instruction("BIG", 6, 7, {4, 2, 0, 3}, {4, 2, 0, 3})});
     SceneFrames s(area, lib, acts);
@@ -345,7 +345,9 @@ TEST_F(SceneCameraTest, RK2MaskClipsALineAtItsEdges) {
     scene::check_mask(area, square.handle(), "");
     const scene::MaskOutline sq = scene::read_mask(area, square.handle());
     using P = UpicArray::PointE;
-    auto pt = [](double x, double y) { return P{emu::Real4::from_card(x), emu::Real4::from_card(y)}; };
+    auto pt = [](double x, double y) {
+        return P{emu::Real4::from_card(x), emu::Real4::from_card(y)};
+    };
     auto bits = [](P p) { return std::pair{p.x.to_bits(), p.y.to_bits()}; };
     std::vector<scene::MaskPiece> cut = scene::clip_segment(area, sq, pt(-4, 0), pt(4, 0));
     ASSERT_EQ(cut.size(), 1U);
@@ -359,8 +361,8 @@ TEST_F(SceneCameraTest, RK2MaskClipsALineAtItsEdges) {
     EXPECT_EQ(bits(cut[0].to), xy(2, 0.5));
     EXPECT_TRUE(scene::clip_segment(area, sq, pt(3, 3), pt(4, 1)).empty());
 
-    const UpicArray u = upic("", "U", {{-3, -2}, {3, -2}, {3, 2}, {1, 2}, {1, 0}, {-1, 0},
-                                       {-1, 2}, {-3, 2}, {-3, -2}});
+    const UpicArray u = upic(
+        "", "U", {{-3, -2}, {3, -2}, {3, 2}, {1, 2}, {1, 0}, {-1, 0}, {-1, 2}, {-3, 2}, {-3, -2}});
     const scene::MaskOutline notch = scene::read_mask(area, u.handle());
     cut = scene::clip_segment(area, notch, pt(-4, 1), pt(4, 1));
     ASSERT_EQ(cut.size(), 2U);
@@ -381,8 +383,8 @@ TEST_F(SceneCameraTest, RK2MaskClipsALineAtItsEdges) {
 TEST_F(SceneCameraTest, RK2MaskInTheContinuationRowClipsWhatIsSeen) {
     store_box();
     const UpicArray square = upic("", "SQR", {{-2, -2}, {2, -2}, {2, 2}, {-2, 2}, {-2, -2}});
-    ActivityTable acts = table({activity("A1", "BOX", 1, 2, unchanged_envelope,
-                                         unchanged_envelope)});
+    ActivityTable acts =
+        table({activity("A1", "BOX", 1, 2, unchanged_envelope, unchanged_envelope)});
     CameraInstruction hold = instruction("MASKED", 1, 2, unchanged_envelope, unchanged_envelope);
     hold.cont = Continuation{.mask = {"", "SQR"}};
     CameraTable cams = cameras({hold});
@@ -412,8 +414,8 @@ TEST_F(SceneCameraTest, RK2MaskInTheContinuationRowClipsWhatIsSeen) {
 TEST_F(SceneCameraTest, RK2MaskNotClosedIsRefused) {
     store_box();
     (void)upic("", "OPEN", {{-2, -2}, {2, -2}, {2, 2}, {-2, 2}});
-    ActivityTable acts = table({activity("A1", "BOX", 1, 2, unchanged_envelope,
-                                         unchanged_envelope)});
+    ActivityTable acts =
+        table({activity("A1", "BOX", 1, 2, unchanged_envelope, unchanged_envelope)});
     CameraInstruction hold = instruction("MASKED", 1, 2, unchanged_envelope, unchanged_envelope);
     hold.cont = Continuation{.mask = {"", "OPEN"}};
     CameraTable cams = cameras({hold});
