@@ -2,6 +2,7 @@
 // and fig 2.1 (R-D1-R-D3); docs/scenes.md, "The camera". Coordinates are read back from emulated
 // core as short HFP images, and from the 2250's regeneration as raster points: a face inch v is
 // the buffer unit U = floor(2046 + 341 v + 0.5) and the raster point floor(U / 4).
+#include "animsys/display/film_output.h"
 #include "animsys/display/picture_display.h"
 #include "animsys/scene/camera.h"
 #include "animsys/scene/mask.h"
@@ -451,6 +452,41 @@ TEST_F(SceneCameraTest, RD1TwoActivitiesOnOneSequenceDrawnInOneFrameInCelOrder) 
     EXPECT_EQ(strokes[0].y0, raster(-2));
     EXPECT_EQ(strokes[4].x0, raster(-3)); // A1's, (-3, 0)
     EXPECT_EQ(strokes[4].y0, raster(0));
+    free_placed(area, placed);
+}
+
+// R-K1, R-D3 on film: the frame seen through the panning camera (16 mm lens) plotted on the 835
+// has the 2250's strokes, point for point (animsys/display/film_output.h: the same trace, the
+// same lens viewport and scissor): the box at x 0..2, y -0.5..0.5 inside the 16 mm mask.
+TEST_F(SceneCameraTest, RK1TheSceneFrameOnFilmHasThe2250sStrokes) {
+    store_box();
+    ActivityTable acts =
+        table({activity("A1", "BOX", 1, 5, unchanged_envelope, unchanged_envelope)});
+    CameraTable cams = cameras({instruction("PAN", 1, 5, {0, 0, 0, 1}, {2, 1, 0, 1})});
+    SceneFrames s(area, lib, acts);
+    CameraFrames c(area, lib, cams, s, Lens::mm16);
+    std::vector<PlacedPicture> placed;
+    const Picture p = seen(s, c, 3, Lens::mm16, placed);
+    EXPECT_EQ(p.options.viewport, scene::lens_viewport(scene::lens_window(area, Lens::mm16)));
+    const std::vector<dev::Stroke> screen = show(p);
+    emu::plotting::CalCompPlotter plotter{t.machine->supervisor()};
+    FilmOutput film{area, plotter, t.machine->config().addresses.plotter};
+    const FilmReport plotted = film.plot(p);
+    film.finish();
+    EXPECT_EQ(plotted.draws, 4U);
+    EXPECT_EQ(plotted.clipped, 0U);
+    const std::vector<dev::FilmFrame> frames = t.machine->plotter().take_frames();
+    ASSERT_EQ(frames.size(), 1U);
+    ASSERT_EQ(frames[0].strokes.size(), screen.size());
+    ASSERT_EQ(screen.size(), 4U);
+    for (std::size_t k = 0; k < screen.size(); ++k) {
+        EXPECT_EQ(frames[0].strokes[k].x0, screen[k].x0) << k;
+        EXPECT_EQ(frames[0].strokes[k].y0, screen[k].y0) << k;
+        EXPECT_EQ(frames[0].strokes[k].x1, screen[k].x1) << k;
+        EXPECT_EQ(frames[0].strokes[k].y1, screen[k].y1) << k;
+    }
+    EXPECT_EQ(frames[0].strokes[0].x0, 511);
+    EXPECT_EQ(frames[0].strokes[0].y0, 469);
     free_placed(area, placed);
 }
 
