@@ -19,10 +19,10 @@ using front::cli::Command;
 
 // The subcommands, in the order `m44 --help` lists them.
 constexpr const Command& (*subcommands[])() = {
-    front::cli::run_command_line,  front::cli::play_command_line,    front::cli::scene_command_line,
-    front::cli::list_command_line, front::cli::config_command_line,  front::cli::study_command_line,
-    front::cli::lib_command_line,  front::cli::pack_command_line,    front::cli::tape_command_line,
-    front::cli::plot_command_line, front::cli::display_command_line, front::cli::deck_command_line,
+    front::cli::run_command_line,     front::cli::play_command_line,  front::cli::list_command_line,
+    front::cli::config_command_line,  front::cli::study_command_line, front::cli::lib_command_line,
+    front::cli::pack_command_line,    front::cli::tape_command_line,  front::cli::plot_command_line,
+    front::cli::display_command_line, front::cli::deck_command_line,
 };
 
 // Subcommands that run but are not listed by `m44 --help` yet: README.md's usage block is that
@@ -64,7 +64,8 @@ int main(int argc, char** argv) {
         std::cout << "m44 0.1.0\n";
         return front::cli::exit_ok;
     }
-    for (const auto& table : {std::span(subcommands), std::span(unlisted)}) {
+    using Table = std::span<const Command& (*const)()>;
+    for (const Table table : {Table(subcommands), Table(unlisted)}) {
         for (const auto subcommand : table) {
             const Command& command = subcommand();
             if (args[0] == command.name) {
