@@ -169,7 +169,7 @@ int scene(Args args) {
 constexpr Command command_line{
     .name = "scene",
     .synopsis = "scene PACK NAME [--from F] [--to T] [--by B] [--lens 16mm|35mm|TV]\n"
-                " [--fill-gaps] [--out DIR] [--storage SIZE]",
+                "      [--fill-gaps] [--out DIR] [--storage SIZE]",
     .summary = "show a scene's frames on the 2250 through its camera: each frame computed,\n"
                "seen through the lens and the mask, with a line a frame (activities, points,\n"
                "list bytes, CPU and load times, whether 24 a second kept up)",

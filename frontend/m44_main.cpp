@@ -19,17 +19,10 @@ using front::cli::Command;
 
 // The subcommands, in the order `m44 --help` lists them.
 constexpr const Command& (*subcommands[])() = {
-    front::cli::run_command_line,     front::cli::play_command_line,  front::cli::list_command_line,
-    front::cli::config_command_line,  front::cli::study_command_line, front::cli::lib_command_line,
-    front::cli::pack_command_line,    front::cli::tape_command_line,  front::cli::plot_command_line,
-    front::cli::display_command_line, front::cli::deck_command_line,
-};
-
-// Subcommands that run but are not listed by `m44 --help` yet: README.md's usage block is that
-// listing (tests/frontend/cli_help.cmake), and README.md is being edited elsewhere. Each moves to
-// the table above, after play, when its lines join README's block. `m44 scene --help` answers.
-constexpr const Command& (*unlisted[])() = {
-    front::cli::scene_command_line,
+    front::cli::run_command_line,  front::cli::play_command_line,    front::cli::scene_command_line,
+    front::cli::list_command_line, front::cli::config_command_line,  front::cli::study_command_line,
+    front::cli::lib_command_line,  front::cli::pack_command_line,    front::cli::tape_command_line,
+    front::cli::plot_command_line, front::cli::display_command_line, front::cli::deck_command_line,
 };
 
 void print_help() {
@@ -64,13 +57,10 @@ int main(int argc, char** argv) {
         std::cout << "m44 0.1.0\n";
         return front::cli::exit_ok;
     }
-    using Table = std::span<const Command& (*const)()>;
-    for (const Table table : {Table(subcommands), Table(unlisted)}) {
-        for (const auto subcommand : table) {
-            const Command& command = subcommand();
-            if (args[0] == command.name) {
-                return front::cli::dispatch(command, front::cli::Args(args).subspan(1));
-            }
+    for (const auto subcommand : subcommands) {
+        const Command& command = subcommand();
+        if (args[0] == command.name) {
+            return front::cli::dispatch(command, front::cli::Args(args).subspan(1));
         }
     }
     std::cerr << "m44: unknown subcommand '" << args[0] << "'\n"

@@ -195,7 +195,8 @@ TEST_F(BadImage, FirstBlockWithAPreviousLength) {
 
 TEST_F(BadImage, TruncatedBlock) {
     auto bytes = good();
-    bytes.resize(bytes.size() - 5);
+    bytes.erase(bytes.end() - 5,
+                bytes.end()); // (erase: resize trips a GCC 12 false warning under ASan)
     expect_refused(bytes, "block 3 at byte offset 92: truncated block: the chunk at byte offset "
                           "92 claims 16 bytes, 11 are on file");
 }
