@@ -265,3 +265,10 @@ set_tests_properties(cli.display_png PROPERTIES LABELS cli
 add_test(NAME cli.display_window COMMAND m44 display ${square_buf} --window --frames 20
   --overlay ${CMAKE_CURRENT_SOURCE_DIR}/data/fmt1.overlay)
 set_tests_properties(cli.display_window PROPERTIES LABELS window)
+
+# Under the sanitizers (the preset "sanitize"): the window tests open Mesa's GL driver, which
+# leaves a few allocations for the process's end in a module it has unloaded by then, so
+# LeakSanitizer can name neither them nor a suppression for them. Leak checking is off for these
+# three only; AddressSanitizer's other checks and UBSan stay on. The ordinary build ignores it.
+set_tests_properties(window.matches_headless cli.main_job_window cli.display_window PROPERTIES
+  ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1")
