@@ -136,11 +136,7 @@ struct CameraFrames::State {
         : area(a), libraries(l), table(t), scene(s) {}
     ~State() {
         work.reset();
-        for (auto it = owned.rbegin(); it != owned.rend(); ++it) {
-            if (area.live(*it)) {
-                area.free(*it);
-            }
-        }
+        free_owned(area, owned);
     }
     State(const State&) = delete;
     State& operator=(const State&) = delete;

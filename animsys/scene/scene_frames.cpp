@@ -87,11 +87,7 @@ struct SceneFrames::State {
     ~State() {
         work.reset();
         sequences.clear();
-        for (auto it = owned.rbegin(); it != owned.rend(); ++it) {
-            if (area.live(*it)) {
-                area.free(*it);
-            }
-        }
+        free_owned(area, owned);
     }
     State(const State&) = delete;
     State& operator=(const State&) = delete;
@@ -149,6 +145,18 @@ std::size_t SceneFrames::State::sequence(const Act& a) {
 ArrayHandle SceneFrames::State::curve(const Act& a, const std::string& name, ArrayKind kind,
                                       const Column& c) {
     return scene_curve(area, libraries, name, kind, at(a, a.row + 1, c), owned);
+}
+
+void free_owned(ArrayArea& area, const std::vector<ArrayHandle>& owned) noexcept {
+    for (auto it = owned.rbegin(); it != owned.rend(); ++it) {
+        try {
+            if (area.live(*it)) {
+                area.free(*it);
+            }
+        } catch (const std::exception&) {
+            // Freeing a live block does not fail; a destructor must not throw regardless.
+        }
+    }
 }
 
 ArrayHandle scene_curve(ArrayArea& area, Libraries& libraries, const std::string& name,

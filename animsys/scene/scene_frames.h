@@ -63,6 +63,8 @@ void free_placed(ArrayArea& area, std::vector<PlacedPicture>& placed);
 // (the caller frees it). emu::InputError `where` + the reason. For activities and the camera.
 ArrayHandle scene_curve(ArrayArea& area, Libraries& libraries, const std::string& name,
                         ArrayKind kind, const std::string& where, std::vector<ArrayHandle>& owned);
+// Frees what scene_curve added to `owned`, newest first (a destructor's work: never throws).
+void free_owned(ArrayArea& area, const std::vector<ArrayHandle>& owned) noexcept;
 
 class SceneFrames {
 public:
