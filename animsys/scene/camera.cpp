@@ -10,6 +10,7 @@
 #include "animsys/scene/mask.h"
 #include "animsys/scene/placement.h"
 #include "animsys/scene/scene_cost.h"
+#include "animsys/scene/table_columns.h"
 #include "emulator/core/error.h"
 
 #include <algorithm>
@@ -20,18 +21,6 @@ namespace {
 
 using emu::Operand;
 namespace gfx = emu::graphics;
-
-struct Column {
-    int number;
-    const char* name;
-};
-constexpr Column tracked_column{2, "TRACKED ACTIVITY"};
-constexpr Column mask_column{6, "MASK"};
-constexpr Column tcc_column{7, "TCC"};
-constexpr Column rcc_column{8, "RCC"};
-constexpr Column scc_column{9, "SCC"};
-constexpr Column td_column{10, "TIE-DOWN POINT"};
-constexpr Column acc_column{12, "ACC"};
 
 // The apertures' width and height (docs/plotter-835.md): the 835's masks, in inches of film.
 struct Aperture {

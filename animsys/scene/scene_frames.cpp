@@ -11,6 +11,7 @@
 #include "animsys/core/work_array.h"
 #include "animsys/picture/geometry_cost.h"
 #include "animsys/scene/scene_cost.h"
+#include "animsys/scene/table_columns.h"
 #include "emulator/core/error.h"
 
 #include <algorithm>
@@ -23,19 +24,6 @@ namespace anim::scene {
 namespace {
 
 using emu::Operand;
-
-// The activity table's columns (docs/layouts.md section 7).
-struct Column {
-    int number;
-    const char* name;
-};
-constexpr Column sequence_column{3, "SEQUENCE"};
-constexpr Column f0_column{4, "F0"};
-constexpr Column tcc_column{7, "TCC"};
-constexpr Column rcc_column{8, "RCC"};
-constexpr Column scc_column{9, "SCC"};
-constexpr Column td_column{10, "TIE-DOWN POINT"};
-constexpr Column acc_column{12, "ACC"};
 
 // The work array *SCEN: E of each sequence (XMIN, YMIN, XMAX, YMAX), then for each activity its
 // pivot (CX, CY) and its tie-down point at rest (TDX, TDY); E each.

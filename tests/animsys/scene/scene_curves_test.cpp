@@ -15,14 +15,7 @@ constexpr double degrees = 180.0 / std::numbers::pi;
 Activity with_curves(Activity a, const std::string& tcc, const std::string& rcc,
                      const std::string& scc, const std::string& acc = {}, double td_x = 0,
                      double td_y = 0) {
-    Continuation c;
-    c.tcc = tcc;
-    c.rcc = rcc;
-    c.scc = scc;
-    c.acc = acc;
-    c.tie_down_x = td_x;
-    c.tie_down_y = td_y;
-    a.cont = c;
+    a.cont = curves(tcc, rcc, scc, acc, td_x, td_y);
     return a;
 }
 

@@ -12,6 +12,7 @@
 #include "emulator/core/error.h"
 #include "tests/support/animsys_area.h"
 #include "tests/support/deck_cards.h"
+#include "tests/support/frame_set_item.h"
 #include "tests/support/host_tools.h"
 #include "tests/support/pack_tools.h"
 #include "tests/support/shipped_deck.h"
@@ -38,6 +39,19 @@ inline std::uint32_t e(double v) {
 
 inline std::array<std::uint8_t, 8> halfwords(std::uint16_t a) {
     return {static_cast<std::uint8_t>(a >> 8), static_cast<std::uint8_t>(a), 0, 0, 0, 0, 0, 0};
+}
+
+// A continuation row naming these curves (blank: none) and a tie-down point.
+inline Continuation curves(const std::string& tcc, const std::string& rcc, const std::string& scc,
+                           const std::string& acc = {}, double td_x = 0, double td_y = 0) {
+    Continuation c;
+    c.tcc = tcc;
+    c.rcc = rcc;
+    c.scc = scc;
+    c.acc = acc;
+    c.tie_down_x = td_x;
+    c.tie_down_y = td_y;
+    return c;
 }
 
 class SceneTest : public ::testing::Test {
@@ -82,17 +96,12 @@ protected:
     // SA sequence `name` of an unstructured frame set, frame k drawn through frames[k - 1].
     void store_frames(const std::string& name, const std::vector<Points>& frames) {
         std::vector<Bytes> items;
-        std::vector<std::uint32_t> lengths;
         for (const Points& f : frames) {
             UpicArray u = upic(name, "", f);
             items.push_back(u.item_bytes());
-            lengths.push_back(static_cast<std::uint32_t>(items.back().size()));
             area.free(u.handle());
         }
-        Bytes item = FrameSetDirectory::directory_bytes(FrameSetKind::unstructured, 0, lengths);
-        for (const Bytes& f : items) {
-            item.insert(item.end(), f.begin(), f.end());
-        }
+        const Bytes item = unstructured_frame_set(items);
         lib.store({.index = IndexId::upic,
                    .kind = 0x02,
                    .name = name,

@@ -13,18 +13,6 @@ Activity with_cont(Activity a, const Continuation& c) {
     return a;
 }
 
-Continuation curves(const std::string& tcc, const std::string& rcc, const std::string& scc,
-                    const std::string& acc = {}, double td_x = 0, double td_y = 0) {
-    Continuation c;
-    c.tcc = tcc;
-    c.rcc = rcc;
-    c.scc = scc;
-    c.acc = acc;
-    c.tie_down_x = td_x;
-    c.tie_down_y = td_y;
-    return c;
-}
-
 // An activity naming a sequence that is not in the library.
 TEST_F(SceneTest, BadInputActivityNamingAMissingSequence) {
     store_box();

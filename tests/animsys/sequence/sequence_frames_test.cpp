@@ -15,6 +15,7 @@
 #include "emulator/core/error.h"
 #include "emulator/dasd/image_volume_store.h"
 #include "tests/support/animsys_area.h"
+#include "tests/support/frame_set_item.h"
 #include "tests/support/host_tools.h"
 #include "tests/support/pack_tools.h"
 #include "tests/support/shipped_deck.h"
@@ -74,19 +75,14 @@ protected:
     void store_frame_set(const std::string& name, const std::vector<double>& ys) {
         const int n = static_cast<int>(ys.size());
         std::vector<Bytes> frames;
-        std::vector<std::uint32_t> lengths;
         for (const double y : ys) {
             UpicArray f = UpicArray::create(area, name, "", 2, 1);
             (void)f.add_point({.x = 0.0, .y = y, .intensity = 0});
             (void)f.add_point({.x = 1.0, .y = y, .intensity = 1});
             frames.push_back(f.item_bytes());
-            lengths.push_back(static_cast<std::uint32_t>(frames.back().size()));
             area.free(f.handle());
         }
-        Bytes item = FrameSetDirectory::directory_bytes(FrameSetKind::unstructured, 0, lengths);
-        for (const Bytes& f : frames) {
-            item.insert(item.end(), f.begin(), f.end());
-        }
+        const Bytes item = test::unstructured_frame_set(frames);
         lib.store({.index = IndexId::upic,
                    .kind = 0x02,
                    .name = name,

@@ -337,7 +337,7 @@ TEST(CkdImageLock, AnotherProcessHoldingThePackForWritingRefusesThisOne) {
     int ready[2];
     ASSERT_EQ(::pipe(ready), 0);
     const pid_t child = ::fork();
-    ASSERT_GE(child, 0);
+    ASSERT_NE(child, -1) << "fork failed";
     if (child == 0) {
         ::close(ready[0]);
         CkdImage held = CkdImage::open(path);
